@@ -43,6 +43,9 @@ struct Numerics {
   // Verlet skin: neighbour lists are built out to 2h + skin and rebuilt only once a particle has
   // moved skin/2 since the last build, so no pair within 2h is ever missed.
   double neighbour_skin_ratio = 0.15;  // skin / h
+  // Keep each step's pair gradient factors and pair forces for the passes that follow (sph/pair_cache.hpp):
+  // faster, (D + 1) doubles more per neighbour; off, the same results bit for bit.
+  bool pair_cache = true;
   // KGC falls back to the plain gradient where det(M)/(tr(M)/D)^D (1 on a full isotropic support)
   // is below this, or where tr(M)/D (1 on a full support) is below kgc_min_fill.
   double kgc_min_conditioning = 0.05;

@@ -1,6 +1,7 @@
 #pragma once
 // Smoothing kernels with compact support 2h, normalised in 2D and 3D.
 // value(r, h) is W, derivative(r, h) is dW/dr (<= 0); the gradient is derivative * x_ij / r.
+#include <cmath>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -58,6 +59,17 @@ struct WendlandC2 {
     return -5.0 * q * norm() / (D == 2 ? h * h * h : h * h * h * h) * t * t * t;
   }
 };
+
+// W'(r)/r from the squared distance r2: 0 for coincident particles (no direction) and at r >= 2h
+// (outside the support, e.g. pairs in the Verlet skin). Every pair pass uses this one definition,
+// so a factor cached by one pass and one recomputed by another agree to the bit.
+template <class K>
+[[gnu::always_inline]] inline double gradient_factor(double r2, double h) {
+  const double support = support_factor * h;
+  if (r2 == 0.0 || r2 >= support * support) return 0.0;
+  const double r = std::sqrt(r2);
+  return K::derivative(r, h) / r;
+}
 
 enum class KernelType { cubic_spline, wendland_c2 };
 

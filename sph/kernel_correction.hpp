@@ -8,13 +8,15 @@
 
 #include "sph/effects.hpp"
 #include "sph/neighbour_grid.hpp"
+#include "sph/pair_cache.hpp"
 #include "sph/particles.hpp"
 
 namespace grit::sph {
 
-// Fills B (size N) and returns the number of particles that fell back to B = I.
+// Fills B (size N) and returns the number of particles that fell back to B = I. With a cache it
+// also leaves there the gradient factor W'(r)/r of every listed pair, for the passes that follow.
 template <int D>
 std::size_t compute_gradient_correction(const Particles<D>& p, const NeighbourGrid<D>& grid,
-                                        const Numerics& num, Array<Mat<D>>& B);
+                                        const Numerics& num, Array<Mat<D>>& B, PairCache<D>* cache = nullptr);
 
 }  // namespace grit::sph

@@ -24,6 +24,8 @@ class NeighbourGrid {
   std::span<const Index> neighbours(std::size_t i) const {
     return {indices_.data() + offsets_[i], offsets_[i + 1] - offsets_[i]};
   }
+  // Position of neighbours(i)[0] in the whole list: per-pair arrays are indexed by it.
+  std::size_t first_entry(std::size_t i) const { return offsets_[i]; }
   // Calls f(i) once for every particle whose position at the last build lies in the box
   // [lo, hi], in an order fixed by the grid (not by threads). Callers that use the lists between
   // builds widen the box by the distance particles may have moved since.

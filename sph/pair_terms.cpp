@@ -24,13 +24,14 @@ template PairSettings pair_settings<3>(const TargetModel&);
 
 namespace {
 
-// Everything a pair term reads, with the optional fields resolved once.
+// Everything a pair term reads, with the optional fields resolved once. Its helpers are forced
+// inline: called once per pair, an out-of-line call costs a third of the momentum pass (callgrind).
 template <int D, class K, bool kCorrected>
 struct PairContext {
   const Particles<D>& p;
   const PairSettings& s;
   double h, eta2, w_ref;
-  bool strength, viscosity, art_stress;
+  bool strength, viscosity, art_stress, quartic_art_stress;
 
   PairContext(const Particles<D>& particles, const PairSettings& settings)
       : p(particles),
@@ -40,102 +41,171 @@ struct PairContext {
         w_ref(settings.reference_kernel_value),
         strength(!particles.deviatoric_stress.empty()),
         viscosity(settings.viscosity),
-        art_stress(!particles.artificial_stress.empty()) {}
+        art_stress(!particles.artificial_stress.empty()),
+        quartic_art_stress(settings.stress_exponent == 4.0) {}
+
+  [[gnu::always_inline]] double gradient_factor(double r2) const { return sph::gradient_factor<K>(r2, h); }
 
   // sigma_i / rho_i^2
-  Mat<D> stress_over_rho2(std::size_t i) const {
+  [[gnu::always_inline]] Mat<D> stress_over_rho2(std::size_t i) const {
     const double inv2 = 1.0 / (p.density[i] * p.density[i]);
     Mat<D> a = (-p.pressure[i] * inv2) * Mat<D>::Identity();
     if (strength) a.noalias() += inv2 * p.deviatoric_stress[i];
     return a;
   }
 
-  // A_ij g_ij for the pair (i, j) at separation xij (r > 0), with old velocities for viscosity.
-  Vec<D> force_term(std::size_t i, std::size_t j, const Mat<D>& Si, const Vec<D>& xij, double r,
+  // A_ij g_ij for the pair (i, j) at separation xij, with the old velocities for viscosity.
+  [[gnu::always_inline]] Vec<D> force_term(std::size_t i, std::size_t j, const Mat<D>& Si, const Mat<D>& Sj, const Vec<D>& xij,
                     const Vec<D>& g) const {
-    Mat<D> A = Si + stress_over_rho2(j);
+    Mat<D> A = Si + Sj;
     if (viscosity) {
       const double vx = (p.velocity[i] - p.velocity[j]).dot(xij);
       if (vx < 0.0) {
-        const double mu = h * vx / (r * r + eta2);
+        const double mu = h * vx / (xij.squaredNorm() + eta2);
         const double c = 0.5 * (p.sound_speed[i] + p.sound_speed[j]);
         const double rho = 0.5 * (p.density[i] + p.density[j]);
         A.diagonal().array() -= (-s.alpha * c * mu + s.beta * mu * mu) / rho;
       }
     }
     if (art_stress) {
-      const double f = K::value(r, h) / w_ref;
-      A.noalias() += std::pow(f, s.stress_exponent) * (p.artificial_stress[i] + p.artificial_stress[j]);
+      const double f = K::value(std::sqrt(xij.squaredNorm()), h) / w_ref;
+      const double fn = quartic_art_stress ? (f * f) * (f * f) : std::pow(f, s.stress_exponent);
+      A.noalias() += fn * (p.artificial_stress[i] + p.artificial_stress[j]);
     }
     return A * g;
   }
 
   // The pair gradient used by momentum and energy: symmetric correction keeps it antisymmetric.
-  Vec<D> symmetric_gradient(std::size_t i, std::size_t j, const Vec<D>& grad) const {
+  [[gnu::always_inline]] Vec<D> symmetric_gradient(std::size_t i, std::size_t j, const Vec<D>& grad) const {
     if constexpr (kCorrected)
-      return 0.5 * (p.gradient_correction[i] + p.gradient_correction[j]) * grad;
+      return 0.5 * ((p.gradient_correction[i] + p.gradient_correction[j]) * grad);
     else
       return grad;
   }
 };
 
-template <int D, class K, bool kCorrected>
-void momentum(Particles<D>& p, const NeighbourGrid<D>& grid, const PairSettings& s) {
+// kCached: read (or, first in the step, write) the gradient factors and write the pair forces
+// and sigma/rho^2 into the cache; otherwise compute them on the fly. Same arithmetic both ways.
+template <int D, class K, bool kCorrected, bool kCached>
+void momentum(Particles<D>& p, const NeighbourGrid<D>& grid, const PairSettings& s, PairCache<D>* cache) {
   const PairContext<D, K, kCorrected> c(p, s);
-  const double h = s.smoothing_length, support = support_factor * h;
   const std::size_t n = p.size();
+  double* factor = nullptr;
+  Vec<D>* force = nullptr;
+  const Mat<D>* S = nullptr;
+  bool factors_ready = false;
+  if constexpr (kCached) {
+    cache->stress_over_rho2.resize(n);
+    cache->gradient_factor.resize(grid.pair_count());
+    cache->pair_force.resize(grid.pair_count());
+    Mat<D>* S_out = cache->stress_over_rho2.data();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) S_out[i] = c.stress_over_rho2(i);
+    factor = cache->gradient_factor.data();
+    force = cache->pair_force.data();
+    S = S_out;
+    factors_ready = cache->factors_ready;
+  }
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     const Vec<D> xi = p.position[i];
-    const Mat<D> Si = c.stress_over_rho2(i);
+    const Mat<D> Si = kCached ? S[i] : c.stress_over_rho2(i);
+    const std::span<const Index> list = grid.neighbours(i);
+    const std::size_t e0 = grid.first_entry(i);
     Vec<D> a = Vec<D>::Zero();
-    for (const Index j : grid.neighbours(i)) {
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      const Index j = list[k];
       const Vec<D> xij = xi - p.position[j];
-      const double r = xij.norm();
-      // Coincident particles have no direction and no force; pairs in the Verlet skin none yet.
-      if (r == 0.0 || r >= support) continue;
-      const Vec<D> g = c.symmetric_gradient(i, j, (K::derivative(r, h) / r) * xij);
-      a.noalias() += p.mass[j] * c.force_term(i, j, Si, xij, r, g);
+      double w;
+      if constexpr (kCached) {
+        if (factors_ready)
+          w = factor[e0 + k];
+        else
+          factor[e0 + k] = w = c.gradient_factor(xij.squaredNorm());
+      } else {
+        w = c.gradient_factor(xij.squaredNorm());
+      }
+      if (w == 0.0) continue;
+      const Vec<D> g = c.symmetric_gradient(i, j, w * xij);
+      const Vec<D> f = c.force_term(i, j, Si, kCached ? S[j] : c.stress_over_rho2(j), xij, g);
+      if constexpr (kCached) force[e0 + k] = f;
+      a.noalias() += p.mass[j] * f;
     }
     p.acceleration[i] = a;
   }
+  if constexpr (kCached) cache->factors_ready = cache->forces_ready = true;
 }
 
-template <int D, class K, bool kCorrected>
+// kCached: the gradient factors and pair forces of this step's momentum pass are in the cache.
+template <int D, class K, bool kCorrected, bool kCached>
 void rates(Particles<D>& p, const NeighbourGrid<D>& grid, const PairSettings& s, double dt,
-           double xsph_epsilon) {
+           double xsph_epsilon, PairCache<D>* cache) {
   const PairContext<D, K, kCorrected> c(p, s);
-  const double h = s.smoothing_length, support = support_factor * h;
+  const double h = s.smoothing_length;
   const std::size_t n = p.size();
   const bool store_gradient = !p.velocity_gradient.empty();
   const bool xsph = !p.xsph_velocity.empty();
+  const double* factor = nullptr;
+  const Vec<D>* force = nullptr;
+  const Vec<D>* v_half = nullptr;
+  const Vec<D>* v_mean = nullptr;
+  const double* volume = nullptr;
+  if constexpr (kCached) {
+    cache->half_velocity.resize(n);
+    cache->mean_velocity.resize(n);
+    cache->volume.resize(n);
+    Vec<D>* vh = cache->half_velocity.data();
+    Vec<D>* vm = cache->mean_velocity.data();
+    double* vol = cache->volume.data();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      vh[i] = p.velocity[i] + dt * p.acceleration[i];
+      vm[i] = p.velocity[i] + 0.5 * dt * p.acceleration[i];
+      vol[i] = p.mass[i] / p.density[i];
+    }
+    factor = cache->gradient_factor.data();
+    force = cache->pair_force.data();
+    v_half = vh;
+    v_mean = vm;
+    volume = vol;
+  }
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     const Vec<D> xi = p.position[i];
     const Vec<D> vi_half = p.velocity[i] + dt * p.acceleration[i];
     const Vec<D> vi_bar = p.velocity[i] + 0.5 * dt * p.acceleration[i];
-    const Mat<D> Si = c.stress_over_rho2(i);
-    Mat<D> L = Mat<D>::Zero();
+    [[maybe_unused]] Mat<D> Si;
+    if constexpr (!kCached) Si = c.stress_over_rho2(i);
+    const std::span<const Index> list = grid.neighbours(i);
+    const std::size_t e0 = grid.first_entry(i);
+    Mat<D> G = Mat<D>::Zero();  // sum_j V_j v_ij (x) grad_i W_ij: L = -G B_i^T
     Vec<D> xsph_sum = Vec<D>::Zero();
     double work = 0.0;
-    for (const Index j : grid.neighbours(i)) {
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      const Index j = list[k];
       const Vec<D> xij = xi - p.position[j];
-      const double r = xij.norm();
-      if (r == 0.0 || r >= support) continue;
-      const Vec<D> grad = (K::derivative(r, h) / r) * xij;
-      const Vec<D> vj_half = p.velocity[j] + dt * p.acceleration[j];
-      const Vec<D> vij_half = vi_half - vj_half;
-      const double volume_j = p.mass[j] / p.density[j];
-      if constexpr (kCorrected)
-        L.noalias() -= volume_j * vij_half * (p.gradient_correction[i] * grad).transpose();
+      const double w = kCached ? factor[e0 + k] : c.gradient_factor(xij.squaredNorm());
+      if (w == 0.0) continue;
+      const Vec<D> grad = w * xij;
+      const Vec<D> vij_half = vi_half - (kCached ? v_half[j] : Vec<D>(p.velocity[j] + dt * p.acceleration[j]));
+      const double volume_j = kCached ? volume[j] : p.mass[j] / p.density[j];
+      G.noalias() += (volume_j * vij_half) * grad.transpose();
+      Vec<D> f;
+      if constexpr (kCached)
+        f = force[e0 + k];
       else
-        L.noalias() -= volume_j * vij_half * grad.transpose();
-      const Vec<D> g = c.symmetric_gradient(i, j, grad);
-      const Vec<D> vij_bar = vi_bar - (p.velocity[j] + 0.5 * dt * p.acceleration[j]);
-      work += p.mass[j] * vij_bar.dot(c.force_term(i, j, Si, xij, r, g));
+        f = c.force_term(i, j, Si, c.stress_over_rho2(j), xij, c.symmetric_gradient(i, j, grad));
+      const Vec<D> vij_bar = vi_bar - (kCached ? v_mean[j] : Vec<D>(p.velocity[j] + 0.5 * dt * p.acceleration[j]));
+      work += p.mass[j] * vij_bar.dot(f);
       if (xsph)
-        xsph_sum.noalias() -= p.mass[j] / (0.5 * (p.density[i] + p.density[j])) * K::value(r, h) * vij_half;
+        xsph_sum.noalias() -=
+            p.mass[j] / (0.5 * (p.density[i] + p.density[j])) * K::value(std::sqrt(xij.squaredNorm()), h) * vij_half;
     }
+    Mat<D> L;
+    if constexpr (kCorrected)
+      L.noalias() = -G * p.gradient_correction[i].transpose();
+    else
+      L = -G;
     p.energy_rate[i] = -0.5 * work;
     p.density_rate[i] = -p.density[i] * L.trace();
     if (store_gradient) p.velocity_gradient[i] = L;
@@ -144,37 +214,43 @@ void rates(Particles<D>& p, const NeighbourGrid<D>& grid, const PairSettings& s,
 }
 
 template <int D, class F>
-void dispatch(const Particles<D>& p, KernelType kernel, F&& f) {
+void dispatch(const Particles<D>& p, KernelType kernel, bool cached, F&& f) {
   with_kernel<D>(kernel, [&](auto k) {
-    if (p.gradient_correction.empty())
-      f(k, std::false_type{});
-    else
-      f(k, std::true_type{});
+    const bool corrected = !p.gradient_correction.empty();
+    if (corrected && cached) f(k, std::true_type{}, std::true_type{});
+    if (corrected && !cached) f(k, std::true_type{}, std::false_type{});
+    if (!corrected && cached) f(k, std::false_type{}, std::true_type{});
+    if (!corrected && !cached) f(k, std::false_type{}, std::false_type{});
   });
 }
 
 }  // namespace
 
 template <int D>
-void compute_momentum_rate(Particles<D>& p, const NeighbourGrid<D>& grid, const PairSettings& s) {
-  dispatch(p, s.kernel, [&](auto k, auto corrected) {
-    momentum<D, decltype(k), decltype(corrected)::value>(p, grid, s);
+void compute_momentum_rate(Particles<D>& p, const NeighbourGrid<D>& grid, const PairSettings& s,
+                           PairCache<D>* cache) {
+  dispatch(p, s.kernel, cache != nullptr, [&](auto k, auto corrected, auto cached) {
+    momentum<D, decltype(k), decltype(corrected)::value, decltype(cached)::value>(p, grid, s, cache);
   });
 }
 
 template <int D>
 void compute_continuum_rates(Particles<D>& p, const NeighbourGrid<D>& grid, const PairSettings& s,
-                             double dt, double xsph_epsilon) {
-  dispatch(p, s.kernel, [&](auto k, auto corrected) {
-    rates<D, decltype(k), decltype(corrected)::value>(p, grid, s, dt, xsph_epsilon);
+                             double dt, double xsph_epsilon, PairCache<D>* cache) {
+  const bool cached = cache != nullptr && cache->forces_ready;
+  dispatch(p, s.kernel, cached, [&](auto k, auto corrected, auto use_cache) {
+    rates<D, decltype(k), decltype(corrected)::value, decltype(use_cache)::value>(p, grid, s, dt, xsph_epsilon,
+                                                                                   cache);
   });
 }
 
-template void compute_momentum_rate<2>(Particles<2>&, const NeighbourGrid<2>&, const PairSettings&);
-template void compute_momentum_rate<3>(Particles<3>&, const NeighbourGrid<3>&, const PairSettings&);
+template void compute_momentum_rate<2>(Particles<2>&, const NeighbourGrid<2>&, const PairSettings&,
+                                       PairCache<2>*);
+template void compute_momentum_rate<3>(Particles<3>&, const NeighbourGrid<3>&, const PairSettings&,
+                                       PairCache<3>*);
 template void compute_continuum_rates<2>(Particles<2>&, const NeighbourGrid<2>&, const PairSettings&, double,
-                                         double);
+                                         double, PairCache<2>*);
 template void compute_continuum_rates<3>(Particles<3>&, const NeighbourGrid<3>&, const PairSettings&, double,
-                                         double);
+                                         double, PairCache<3>*);
 
 }  // namespace grit::sph

@@ -14,6 +14,7 @@
 // "compatible" differencing).
 #include "sph/effects.hpp"
 #include "sph/neighbour_grid.hpp"
+#include "sph/pair_cache.hpp"
 #include "sph/particles.hpp"
 
 namespace grit::sph {
@@ -32,14 +33,17 @@ PairSettings pair_settings(const TargetModel& model);
 
 // Writes the SPH acceleration of every particle into p.acceleration.
 // Strength is on when p.deviatoric_stress is allocated, KGC when p.gradient_correction is,
-// artificial stress when p.artificial_stress is.
+// artificial stress when p.artificial_stress is. With a cache, the pass reads the gradient factors
+// when this step's KGC pass left them (else it writes them) and leaves its pair forces there.
 template <int D>
-void compute_momentum_rate(Particles<D>& p, const NeighbourGrid<D>& grid, const PairSettings& s);
+void compute_momentum_rate(Particles<D>& p, const NeighbourGrid<D>& grid, const PairSettings& s,
+                           PairCache<D>* cache = nullptr);
 
 // Writes density_rate, energy_rate, velocity_gradient (when allocated) and xsph_velocity (when
-// allocated, with epsilon) from the velocities at the half step v + dt a.
+// allocated, with epsilon) from the velocities at the half step v + dt a. With a cache that holds
+// this step's momentum pass, it reuses its gradient factors and pair forces.
 template <int D>
 void compute_continuum_rates(Particles<D>& p, const NeighbourGrid<D>& grid, const PairSettings& s,
-                             double dt, double xsph_epsilon);
+                             double dt, double xsph_epsilon, PairCache<D>* cache = nullptr);
 
 }  // namespace grit::sph

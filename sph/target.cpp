@@ -81,6 +81,7 @@ void Target<D>::compute_forces() {
   const Effects& fx = model_.effects;
   const Numerics& num = model_.numerics;
   Particles<D>& p = particles_;
+  pair_cache_.begin_step();
   if (neighbours_outdated()) {
     timers_.time("neighbour_search", [&] {
       const double h = num.smoothing_length();
@@ -94,10 +95,10 @@ void Target<D>::compute_forces() {
   timers_.time("equation_of_state", [&] { update_pressure(p, model_.material, fx.elasticity); });
   if (fx.kernel_gradient_correction)
     timers_.time("kernel_gradient_correction",
-                 [&] { kgc_fallbacks_ = compute_gradient_correction(p, grid_, num, p.gradient_correction); });
+                 [&] { kgc_fallbacks_ = compute_gradient_correction(p, grid_, num, p.gradient_correction, pair_cache()); });
   if (fx.artificial_stress)
     timers_.time("artificial_stress", [&] { compute_artificial_stress(p, num.artificial_stress_epsilon); });
-  timers_.time("momentum", [&] { compute_momentum_rate(p, grid_, pair_); });
+  timers_.time("momentum", [&] { compute_momentum_rate(p, grid_, pair_, pair_cache()); });
   if (fx.gravity) {
     timers_.time("gravity", [&] {
       const std::size_t n = p.size();
@@ -153,7 +154,7 @@ void Target<D>::advance(double dt) {
     for (std::size_t i = 0; i < n; ++i)
       if (p.motion[i] == Motion::clamped) p.acceleration[i].setZero();
   });
-  timers_.time("continuum_rates", [&] { compute_continuum_rates(p, grid_, pair_, dt, model_.numerics.xsph_epsilon); });
+  timers_.time("continuum_rates", [&] { compute_continuum_rates(p, grid_, pair_, dt, model_.numerics.xsph_epsilon, pair_cache()); });
   timers_.time("integration", [&] {
     const bool xsph = fx.xsph;
 #pragma omp parallel for schedule(static)

@@ -49,7 +49,7 @@ class Target {
   std::size_t kgc_fallbacks() const { return kgc_fallbacks_; }
   long neighbour_builds() const { return timers_.calls("neighbour_search"); }
   std::size_t bytes() const {
-    return particles_.bytes() + grid_.bytes() + listed_position_.capacity() * sizeof(Vec<D>);
+    return particles_.bytes() + grid_.bytes() + listed_position_.capacity() * sizeof(Vec<D>) + pair_cache_.bytes();
   }
 
   // The whole evolving state, for checkpoints: restoring it into a Target built from the same
@@ -73,11 +73,13 @@ class Target {
   void allocate_effect_fields();
   bool neighbours_outdated() const;
   void build_stage_list();
+  PairCache<D>* pair_cache() { return model_.numerics.pair_cache ? &pair_cache_ : nullptr; }
 
   TargetModel model_;
   Particles<D> particles_;
   NeighbourGrid<D> grid_;
   PairSettings pair_;
+  PairCache<D> pair_cache_;
   Timers timers_;
   std::vector<std::string> stages_;
   std::vector<double> mls_scratch_;

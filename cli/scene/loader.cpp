@@ -337,6 +337,7 @@ class Loader {
     num.artificial_stress_exponent = n.real("artificial_stress_exponent");
     num.mls_interval = static_cast<int>(n.integer("mls_interval"));
     num.neighbour_skin_ratio = n.real("neighbour_skin_ratio");
+    num.pair_cache = n.boolean("pair_cache");
     num.kgc_min_conditioning = n.real("kgc_min_conditioning");
     num.kgc_min_fill = n.real("kgc_min_fill");
     scene_.substeps = static_cast<int>(n.integer("substeps"));
@@ -1059,6 +1060,8 @@ class Loader {
     for (const char* key : {"title", "description", "output", "end", "stability"}) model.erase(key);
     // A preset is a name for values already written into the tree: the values are the model.
     model.get("numerics")->as_table()->erase("preset");
+    // The pair cache changes the cost, never a bit of the result (tests/sph/test_pair_cache.cpp).
+    model.get("numerics")->as_table()->erase("pair_cache");
     std::uint64_t hash = fnv1a64(canonical_toml(model));
     for (const ImpactorSpec& imp : scene_.impactors) {
       std::string bytes;

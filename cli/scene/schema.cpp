@@ -608,6 +608,11 @@ std::vector<KeySpec> build_schema() {
           .ge(0)
           .le(1)
           .doc("Verlet skin / h: neighbour lists are rebuilt after a particle moved skin/2."));
+  add(Key("numerics.pair_cache", T::boolean)
+          .def("true")
+          .doc("Keep each step's pair gradient factors and pair forces for the passes that follow: "
+               "faster, (D + 1) doubles more per neighbour (~0.5 kB per particle in 2D, ~2.5 kB in 3D). "
+               "The results are bit-identical either way, so the key is not part of the scene hash."));
   add(Key("numerics.kgc_min_conditioning", T::real)
           .unit("-")
           .def("0.05")
