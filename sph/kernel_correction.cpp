@@ -7,21 +7,64 @@ namespace grit::sph {
 
 namespace {
 
+// B_i from M_i, or the identity where M_i is ill-conditioned; true for a fallback.
+template <int D>
+bool invert(const Mat<D>& M, const Numerics& num, Mat<D>& B) {
+  const double mean = M.trace() / D;
+  const double det = M.determinant();
+  const double conditioning = mean > 0.0 ? det / std::pow(mean, D) : 0.0;
+  if (mean < num.kgc_min_fill || !(conditioning >= num.kgc_min_conditioning)) {
+    B.setIdentity();
+    return true;
+  }
+  B = M.inverse();
+  return false;
+}
+
 template <int D, class K>
-std::size_t correction(const Particles<D>& p, const NeighbourGrid<D>& grid, const Numerics& num,
-                       Array<Mat<D>>& B, PairCache<D>* cache) {
+std::size_t correction_direct(const Particles<D>& p, const NeighbourGrid<D>& grid, const Numerics& num,
+                              Array<Mat<D>>& B) {
   const double h = num.smoothing_length();
   const std::size_t n = p.size();
-  double* factor = nullptr;
-  const double* volume = nullptr;
-  if (cache) {
-    cache->gradient_factor.resize(grid.pair_count());
-    cache->volume.resize(n);
-    double* vol = cache->volume.data();
+  std::size_t fallbacks = 0;
+#pragma omp parallel for schedule(static) reduction(+ : fallbacks)
+  for (std::size_t i = 0; i < n; ++i) {
+    Mat<D> M = Mat<D>::Zero();
+    const Vec<D> xi = p.position[i];
+    for (const Index j : grid.neighbours(i)) {
+      const Vec<D> xji = p.position[j] - xi;
+      const double w = gradient_factor<K>(xji.squaredNorm(), h);
+      if (w == 0.0) continue;
+      // grad_i W_ij = W'(r) x_ij / r = -W'(r) x_ji / r
+      const double volume_j = p.mass[j] / p.density[j];
+      M.noalias() += (-w * volume_j) * xji * xji.transpose();
+    }
+    fallbacks += invert(M, num, B[i]);
+  }
+  return fallbacks;
+}
+
+// The same sums, each pair's factor computed once (w_ij = w_ji: the same r^2) for j > i and
+// mirrored through the reverse entries; every entry's factor stays in the cache.
+template <int D, class K>
+std::size_t correction_cached(const Particles<D>& p, const NeighbourGrid<D>& grid, const Numerics& num,
+                              Array<Mat<D>>& B, PairCache<D>& cache) {
+  const double h = num.smoothing_length();
+  const std::size_t n = p.size();
+  update_reverse_entries(grid, cache);
+  cache.gradient_factor.resize(grid.pair_count());
+  cache.volume.resize(n);
+  double* factor = cache.gradient_factor.data();
+  double* volume = cache.volume.data();
+  const std::uint32_t* reverse = cache.reverse_entry.data();
 #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) vol[i] = p.mass[i] / p.density[i];
-    factor = cache->gradient_factor.data();
-    volume = vol;
+  for (std::size_t i = 0; i < n; ++i) {
+    volume[i] = p.mass[i] / p.density[i];
+    const Vec<D> xi = p.position[i];
+    const std::span<const Index> list = grid.neighbours(i);
+    const std::size_t e0 = grid.first_entry(i);
+    for (std::size_t k = 0; k < list.size(); ++k)
+      if (list[k] > i) factor[e0 + k] = gradient_factor<K>((p.position[list[k]] - xi).squaredNorm(), h);
   }
   std::size_t fallbacks = 0;
 #pragma omp parallel for schedule(static) reduction(+ : fallbacks)
@@ -32,25 +75,16 @@ std::size_t correction(const Particles<D>& p, const NeighbourGrid<D>& grid, cons
     const std::size_t e0 = grid.first_entry(i);
     for (std::size_t k = 0; k < list.size(); ++k) {
       const Index j = list[k];
-      const Vec<D> xji = p.position[j] - xi;
-      const double w = gradient_factor<K>(xji.squaredNorm(), h);
-      if (factor) factor[e0 + k] = w;
+      const std::size_t e = e0 + k;
+      if (j < i) factor[e] = factor[reverse[e]];
+      const double w = factor[e];
       if (w == 0.0) continue;
-      // grad_i W_ij = W'(r) x_ij / r = -W'(r) x_ji / r
-      const double volume_j = volume ? volume[j] : p.mass[j] / p.density[j];
-      M.noalias() += (-w * volume_j) * xji * xji.transpose();
+      const Vec<D> xji = p.position[j] - xi;
+      M.noalias() += (-w * volume[j]) * xji * xji.transpose();
     }
-    const double mean = M.trace() / D;
-    const double det = M.determinant();
-    const double conditioning = mean > 0.0 ? det / std::pow(mean, D) : 0.0;
-    if (mean < num.kgc_min_fill || !(conditioning >= num.kgc_min_conditioning)) {
-      B[i].setIdentity();
-      ++fallbacks;
-    } else {
-      B[i] = M.inverse();
-    }
+    fallbacks += invert(M, num, B[i]);
   }
-  if (cache) cache->factors_ready = true;
+  cache.factors_ready = true;
   return fallbacks;
 }
 
@@ -60,7 +94,10 @@ template <int D>
 std::size_t compute_gradient_correction(const Particles<D>& p, const NeighbourGrid<D>& grid,
                                         const Numerics& num, Array<Mat<D>>& B, PairCache<D>* cache) {
   B.resize(p.size());
-  return with_kernel<D>(num.kernel, [&](auto k) { return correction<D, decltype(k)>(p, grid, num, B, cache); });
+  return with_kernel<D>(num.kernel, [&](auto k) {
+    return cache ? correction_cached<D, decltype(k)>(p, grid, num, B, *cache)
+                 : correction_direct<D, decltype(k)>(p, grid, num, B);
+  });
 }
 
 template std::size_t compute_gradient_correction<2>(const Particles<2>&, const NeighbourGrid<2>&,

@@ -35,6 +35,7 @@ void NeighbourGrid<D>::build(const Array<Vec<D>>& x, double radius) {
   if (!(radius > 0.0) || !std::isfinite(radius))
     throw std::invalid_argument("neighbour search radius must be positive and finite");
   radius_ = radius;
+  ++generation_;
   const std::size_t n = x.size();
   offsets_.assign(n + 1, 0);
   if (n == 0) return;

@@ -7,6 +7,7 @@
 // particles within the radius, so pair loops run per particle with no write conflicts, and the
 // order of each list is fixed by the grid, not by the thread count.
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -50,6 +51,8 @@ class NeighbourGrid {
     }
   }
 
+  // Counts the builds: per-pair data derived from the lists is current while it matches.
+  std::uint64_t generation() const { return generation_; }
   std::size_t pair_count() const { return offsets_.empty() ? 0 : offsets_.back(); }
   std::size_t size() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
   std::size_t bytes() const;
@@ -66,6 +69,7 @@ class NeighbourGrid {
   void for_each_candidate(const Vec<D>& xi, Visit&& visit) const;
 
   double radius_ = 0.0;
+  std::uint64_t generation_ = 0;
   std::size_t mask_ = 0;                   // bucket count - 1 (a power of two)
   std::vector<Index> bucket_start_;  // first sorted slot of each bucket, size buckets + 1
   std::vector<Index> bucket_;        // bucket of each particle

@@ -4,13 +4,15 @@
 // gradient factor W'(r)/r of every listed pair is the same in all three, and the rates pass can
 // reuse the momentum pass's pair force A_ij g_ij for the energy instead of assembling it again.
 //
-// Memory: (D + 1) doubles per neighbour-list entry (2D ~20 entries: 480 B per particle; 3D ~78:
-// 2.5 kB) plus a few per-particle arrays. numerics.pair_cache = false drops it and every pass
+// Memory: (D + 1) doubles and a 4-byte index per neighbour-list entry (2D ~23 entries: 640 B per
+// particle; 3D ~90: 3 kB) plus a few per-particle arrays. numerics.pair_cache = false drops it and every pass
 // recomputes what it needs: the same arithmetic on the same inputs, so the results are
 // bit-identical either way (tests/sph/test_pair_cache.cpp) and only the cost differs.
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
+#include "sph/neighbour_grid.hpp"
 #include "sph/types.hpp"
 
 namespace grit::sph {
@@ -20,6 +22,10 @@ struct PairCache {
   // Per neighbour-list entry (NeighbourGrid::first_entry(i) + k for the k-th neighbour of i).
   std::vector<double> gradient_factor;  // W'(r)/r, 1/m^(D+2); exactly 0 at r = 0 and beyond the support
   Array<Vec<D>> pair_force;             // A_ij g_ij of the momentum pass, m^(D+2)/(kg s^2) (times m_j: m/s^2)
+  // The entry of the same pair in the other particle's list (j's entry for i), for the lists of
+  // NeighbourGrid build `reverse_generation`: the momentum pass assembles each pair force once.
+  std::vector<std::uint32_t> reverse_entry;
+  std::uint64_t reverse_generation = 0;
   // Per particle.
   std::vector<double> volume;           // m_j / rho_j, m^D
   Array<Mat<D>> stress_over_rho2;       // sigma / rho^2, Pa m^6/kg^2
@@ -32,10 +38,15 @@ struct PairCache {
   void begin_step() { factors_ready = forces_ready = false; }
 
   std::size_t bytes() const {
-    return gradient_factor.capacity() * sizeof(double) + pair_force.capacity() * sizeof(Vec<D>) +
+    return reverse_entry.capacity() * sizeof(std::uint32_t) + gradient_factor.capacity() * sizeof(double) + pair_force.capacity() * sizeof(Vec<D>) +
            volume.capacity() * sizeof(double) + stress_over_rho2.capacity() * sizeof(Mat<D>) +
            (half_velocity.capacity() + mean_velocity.capacity()) * sizeof(Vec<D>);
   }
 };
+
+// Fills cache.reverse_entry for the grid's current lists unless it already holds them. The lists are
+// symmetric (the build tests |x_i - x_j| both ways with the same bits), so every entry has one.
+template <int D>
+void update_reverse_entries(const NeighbourGrid<D>& grid, PairCache<D>& cache);
 
 }  // namespace grit::sph

@@ -1,6 +1,7 @@
 #include "sph/pair_terms.hpp"
 
 #include <cmath>
+#include <cstdint>
 
 namespace grit::sph {
 
@@ -84,56 +85,81 @@ struct PairContext {
   }
 };
 
-// kCached: read (or, first in the step, write) the gradient factors and write the pair forces
-// and sigma/rho^2 into the cache; otherwise compute them on the fly. Same arithmetic both ways.
-template <int D, class K, bool kCorrected, bool kCached>
-void momentum(Particles<D>& p, const NeighbourGrid<D>& grid, const PairSettings& s, PairCache<D>* cache) {
+// Without a cache: every pair force assembled in each particle's loop, for both of its particles.
+template <int D, class K, bool kCorrected>
+void momentum_direct(Particles<D>& p, const NeighbourGrid<D>& grid, const PairSettings& s) {
   const PairContext<D, K, kCorrected> c(p, s);
   const std::size_t n = p.size();
-  double* factor = nullptr;
-  Vec<D>* force = nullptr;
-  const Mat<D>* S = nullptr;
-  bool factors_ready = false;
-  if constexpr (kCached) {
-    cache->stress_over_rho2.resize(n);
-    cache->gradient_factor.resize(grid.pair_count());
-    cache->pair_force.resize(grid.pair_count());
-    Mat<D>* S_out = cache->stress_over_rho2.data();
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) S_out[i] = c.stress_over_rho2(i);
-    factor = cache->gradient_factor.data();
-    force = cache->pair_force.data();
-    S = S_out;
-    factors_ready = cache->factors_ready;
-  }
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     const Vec<D> xi = p.position[i];
-    const Mat<D> Si = kCached ? S[i] : c.stress_over_rho2(i);
+    const Mat<D> Si = c.stress_over_rho2(i);
+    Vec<D> a = Vec<D>::Zero();
+    for (const Index j : grid.neighbours(i)) {
+      const Vec<D> xij = xi - p.position[j];
+      const double w = c.gradient_factor(xij.squaredNorm());
+      if (w == 0.0) continue;
+      const Vec<D> g = c.symmetric_gradient(i, j, w * xij);
+      a.noalias() += p.mass[j] * c.force_term(i, j, Si, c.stress_over_rho2(j), xij, g);
+    }
+    p.acceleration[i] = a;
+  }
+}
+
+// With a cache: each pair force once. f_ji = -f_ij to the bit (A_ij = A_ji: sums of the same two
+// terms; g_ji = -g_ij: the same products of negated separations), so the first pass assembles the
+// pairs j > i, and the second sums every particle's entries in list order, negating the mirrored
+// ones, which is the direct pass's sum exactly. Both passes leave every entry's factor and force
+// in the cache for the rates pass.
+template <int D, class K, bool kCorrected>
+void momentum_cached(Particles<D>& p, const NeighbourGrid<D>& grid, const PairSettings& s, PairCache<D>& cache) {
+  const PairContext<D, K, kCorrected> c(p, s);
+  const std::size_t n = p.size();
+  update_reverse_entries(grid, cache);
+  cache.stress_over_rho2.resize(n);
+  cache.gradient_factor.resize(grid.pair_count());
+  cache.pair_force.resize(grid.pair_count());
+  Mat<D>* S = cache.stress_over_rho2.data();
+  double* factor = cache.gradient_factor.data();
+  Vec<D>* force = cache.pair_force.data();
+  const std::uint32_t* reverse = cache.reverse_entry.data();
+  const bool factors_ready = cache.factors_ready;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) S[i] = c.stress_over_rho2(i);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec<D> xi = p.position[i];
+    const std::span<const Index> list = grid.neighbours(i);
+    const std::size_t e0 = grid.first_entry(i);
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      const Index j = list[k];
+      if (j < i) continue;
+      const Vec<D> xij = xi - p.position[j];
+      double w;
+      if (factors_ready)
+        w = factor[e0 + k];
+      else
+        factor[e0 + k] = w = c.gradient_factor(xij.squaredNorm());
+      if (w == 0.0) continue;
+      force[e0 + k] = c.force_term(i, j, S[i], S[j], xij, c.symmetric_gradient(i, j, w * xij));
+    }
+  }
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
     const std::span<const Index> list = grid.neighbours(i);
     const std::size_t e0 = grid.first_entry(i);
     Vec<D> a = Vec<D>::Zero();
     for (std::size_t k = 0; k < list.size(); ++k) {
       const Index j = list[k];
-      const Vec<D> xij = xi - p.position[j];
-      double w;
-      if constexpr (kCached) {
-        if (factors_ready)
-          w = factor[e0 + k];
-        else
-          factor[e0 + k] = w = c.gradient_factor(xij.squaredNorm());
-      } else {
-        w = c.gradient_factor(xij.squaredNorm());
-      }
-      if (w == 0.0) continue;
-      const Vec<D> g = c.symmetric_gradient(i, j, w * xij);
-      const Vec<D> f = c.force_term(i, j, Si, kCached ? S[j] : c.stress_over_rho2(j), xij, g);
-      if constexpr (kCached) force[e0 + k] = f;
-      a.noalias() += p.mass[j] * f;
+      const std::size_t e = e0 + k;
+      if (j < i && !factors_ready) factor[e] = factor[reverse[e]];
+      if (factor[e] == 0.0) continue;
+      if (j < i) force[e] = -force[reverse[e]];
+      a.noalias() += p.mass[j] * force[e];
     }
     p.acceleration[i] = a;
   }
-  if constexpr (kCached) cache->factors_ready = cache->forces_ready = true;
+  cache.factors_ready = cache.forces_ready = true;
 }
 
 // kCached: the gradient factors and pair forces of this step's momentum pass are in the cache.
@@ -230,7 +256,10 @@ template <int D>
 void compute_momentum_rate(Particles<D>& p, const NeighbourGrid<D>& grid, const PairSettings& s,
                            PairCache<D>* cache) {
   dispatch(p, s.kernel, cache != nullptr, [&](auto k, auto corrected, auto cached) {
-    momentum<D, decltype(k), decltype(corrected)::value, decltype(cached)::value>(p, grid, s, cache);
+    if constexpr (decltype(cached)::value)
+      momentum_cached<D, decltype(k), decltype(corrected)::value>(p, grid, s, *cache);
+    else
+      momentum_direct<D, decltype(k), decltype(corrected)::value>(p, grid, s);
   });
 }
 
