@@ -168,6 +168,16 @@ void write_summary(const std::filesystem::path& path, const Summary& s) {
   j.key("time_per_stage_s").begin_object();
   for (const auto& [name, seconds] : s.stage_seconds) j.member(name, seconds);
   j.end_object();
+  if (const auto& q = s.sequence) {
+    j.key("sequence").begin_object();
+    j.member("impacts_planned", q->impacts_planned).member("impacts_done", q->impacts_done);
+    j.member("mass_unit", s.dimension == 2 ? "kg/m" : "kg");
+    j.member("initial_target_mass", q->initial_target_mass).member("target_mass", q->target_mass);
+    j.member("initial_particles", q->initial_particles).member("target_particles", q->target_particles);
+    j.member("eroded_mass", q->eroded_mass).member("eroded_particles", q->eroded_particles);
+    j.member("plastic_work", q->plastic_work).member("plastic_work_unit", J);
+    j.end_object();
+  }
   j.end_object();
   output::write_file_atomically(path, j.str() + "\n");
 }
@@ -266,6 +276,19 @@ Summary parse_summary(std::string_view json, const std::string& origin) {
     const output::JsonValue& stages = j.at("time_per_stage_s");
     for (std::size_t k = 0; k < stages.keys().size(); ++k)
       s.stage_seconds.emplace_back(stages.keys()[k], stages.items()[k].number_or_nan());
+    if (const output::JsonValue* q = j.find("sequence")) {
+      SequenceTotals t;
+      t.impacts_planned = count<std::size_t>(q->at("impacts_planned"));
+      t.impacts_done = count<std::size_t>(q->at("impacts_done"));
+      t.initial_target_mass = q->at("initial_target_mass").number_or_nan();
+      t.target_mass = q->at("target_mass").number_or_nan();
+      t.initial_particles = count<std::size_t>(q->at("initial_particles"));
+      t.target_particles = count<std::size_t>(q->at("target_particles"));
+      t.eroded_mass = q->at("eroded_mass").number_or_nan();
+      t.eroded_particles = count<std::size_t>(q->at("eroded_particles"));
+      t.plastic_work = q->at("plastic_work").number_or_nan();
+      s.sequence = t;
+    }
     return s;
   } catch (const std::exception& error) {
     // JsonError from the grammar (it names the origin already), OutputError from at() and the
@@ -303,6 +326,10 @@ void print_summary(std::ostream& out, const Summary& s) {
     out << "  body " << k << ": centre of mass (" << s.bodies[k].centre_of_mass.x() << ", "
         << s.bodies[k].centre_of_mass.y() << ") m, velocity (" << s.bodies[k].velocity.x() << ", "
         << s.bodies[k].velocity.y() << ") m/s\n";
+  if (const auto& q = s.sequence)
+    out << "  sequence: " << q->impacts_done << " of " << q->impacts_planned << " impacts; eroded " << q->eroded_particles
+        << " particles (" << q->eroded_mass << (s.dimension == 2 ? " kg/m" : " kg") << ") of " << q->initial_particles
+        << "; plastic work " << q->plastic_work << (s.dimension == 2 ? " J/m" : " J") << "\n";
   const coupling::EnergyBudget& e = s.energy;
   out << "  energy [" << (s.dimension == 2 ? "J/m" : "J") << "]: initial " << e.initial_total << "; impactor "
       << e.impactor_translational + e.impactor_rotational << ", target kinetic " << e.target_kinetic << ", internal "

@@ -2,6 +2,7 @@
 // summary.json: what a run measured, for people and for `grit compare` (method.md section 7).
 #include <Eigen/Core>
 #include <filesystem>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <string_view>
@@ -27,6 +28,18 @@ struct ImpactorSummary {
   std::string shape_file;
 };
 
+// The totals of a sequence (a scene with [sequence], docs/campaigns.md). The rest of its summary
+// describes the sequence as a whole: eroded_mass and eroded_particles are cumulative, crater is
+// the surface after the last impact, impactors the last impact's, steps and simulated_time sums.
+struct SequenceTotals {
+  std::size_t impacts_planned = 0, impacts_done = 0;
+  double initial_target_mass = 0.0, target_mass = 0.0;  // kg (kg/m in 2D): target_mass + eroded = initial
+  std::size_t initial_particles = 0, target_particles = 0;
+  double eroded_mass = 0.0;  // over the impacts done (and, when it stopped inside one, what that one detached so far)
+  std::size_t eroded_particles = 0;
+  double plastic_work = 0.0;  // J (J/m in 2D), dissipated over the impacts
+};
+
 struct Summary {
   std::string scene, scene_hash, title, rigid_backend, end_reason, failure;
   int dimension = 2;
@@ -47,6 +60,7 @@ struct Summary {
   std::vector<sph::BodyMotion> bodies;
   coupling::EnergyBudget energy;
   std::vector<std::pair<std::string, double>> stage_seconds;
+  std::optional<SequenceTotals> sequence;
 };
 
 template <int D>

@@ -4,6 +4,9 @@
 // (an empty array means "not allocated").
 #include <cstddef>
 #include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "sph/types.hpp"
 
@@ -60,6 +63,26 @@ struct Particles {
   }
 
   bool failed(std::size_t i) const { return !damage.empty() && damage[i] >= 1.0; }
+
+  // Keeps the particles with keep[i] true and removes the others from every allocated field, in
+  // place and in order (ids stay those of the original lattice). Returns how many were removed.
+  // keep.size() must equal size() (std::invalid_argument otherwise).
+  std::size_t keep_only(const std::vector<bool>& keep) {
+    const std::size_t n = size();
+    if (keep.size() != n)
+      throw std::invalid_argument("Particles::keep_only: " + std::to_string(keep.size()) + " flags for " +
+                                  std::to_string(n) + " particles");
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < n; ++i) kept += keep[i] ? 1 : 0;
+    for_each_field([&](const char*, const char*, auto& field) {
+      if (field.empty()) return;
+      std::size_t to = 0;
+      for (std::size_t i = 0; i < n; ++i)
+        if (keep[i]) field[to++] = field[i];
+      field.resize(kept);
+    });
+    return n - kept;
+  }
 
   // Calls f(name, unit, array) for every field, allocated or not (empty when not), in a fixed
   // order: output, checkpoints and memory accounting all walk this one list.

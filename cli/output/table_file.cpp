@@ -70,6 +70,26 @@ void write_column(hid_t file, const TableColumn& c, const std::filesystem::path&
   }
 }
 
+void write_array(hid_t file, const TableArray& a, const std::filesystem::path& path) {
+  const std::size_t count = a.cols == 0 ? a.rows : a.rows * a.cols;
+  if (a.values.size() != count)
+    throw std::invalid_argument(path.string() + ": array '" + a.path + "' has " + std::to_string(a.values.size()) +
+                                " values for " + std::to_string(a.rows) + " x " + std::to_string(a.cols));
+  const hsize_t dims[2] = {a.rows, a.cols};
+  Handle space(H5Screate_simple(a.cols == 0 ? 1 : 2, dims, nullptr), H5Sclose);
+  Handle lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose);
+  H5Pset_create_intermediate_group(lcpl.get(), 1);
+  Handle dataset(check(H5Dcreate2(file, a.path.c_str(), H5T_IEEE_F64LE, space.get(), lcpl.get(), H5P_DEFAULT,
+                                  H5P_DEFAULT),
+                       path, "cannot create array " + a.path),
+                 H5Dclose);
+  static const double nothing = 0.0;
+  if (H5Dwrite(dataset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, count ? a.values.data() : &nothing) < 0)
+    h5::fail(path, "cannot write array " + a.path);
+  h5::write_attribute(dataset.get(), "unit", std::string_view(a.unit), path);
+  h5::write_attribute(dataset.get(), "description", std::string_view(a.description), path);
+}
+
 }  // namespace
 
 std::string table_number_text(double x) {
@@ -79,12 +99,13 @@ std::string table_number_text(double x) {
   return std::string(text, std::to_chars(text, text + sizeof text, x).ptr);
 }
 
-void write_table_csv(const std::filesystem::path& path, std::span<const TableColumn> columns) {
+void write_table_csv(const std::filesystem::path& path, std::span<const TableColumn> columns, bool units_in_header) {
   check_shape(path, columns);
   std::string out;
   for (std::size_t j = 0; j < columns.size(); ++j) {
     if (j) out += ',';
-    out += csv_text(columns[j].name);
+    const TableColumn& c = columns[j];
+    out += csv_text(units_in_header && !c.unit.empty() ? c.name + " [" + c.unit + "]" : c.name);
   }
   out += "\n";
   const std::size_t rows = columns.empty() ? 0 : columns.front().rows();
@@ -102,7 +123,7 @@ void write_table_csv(const std::filesystem::path& path, std::span<const TableCol
 }
 
 void write_table_hdf5(const std::filesystem::path& path, std::span<const TableColumn> columns,
-                      std::span<const TableAttribute> root_attributes) {
+                      std::span<const TableAttribute> root_attributes, std::span<const TableArray> arrays) {
   check_shape(path, columns);
   h5::QuietErrors quiet;
   // Built in memory (HDF5's core driver), then written in one piece through a rename: a table is
@@ -117,6 +138,7 @@ void write_table_hdf5(const std::filesystem::path& path, std::span<const TableCo
   for (const auto& [name, value] : root_attributes)
     std::visit([&](const auto& v) { h5::write_attribute(file.get(), name, h5::AttributeValue(v), path); }, value);
   for (const TableColumn& c : columns) write_column(file.get(), c, path);
+  for (const TableArray& a : arrays) write_array(file.get(), a, path);
   check(H5Fflush(file.get(), H5F_SCOPE_GLOBAL), path, "cannot flush");
   const ssize_t size = H5Fget_file_image(file.get(), nullptr, 0);
   if (size <= 0) h5::fail(path, "cannot size the file image");

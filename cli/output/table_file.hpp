@@ -27,11 +27,21 @@ struct TableColumn {
 
 using TableAttribute = std::pair<std::string, std::variant<std::string, double, std::int64_t, std::vector<std::string>>>;
 
+// A 2-D array of reals beside the columns (the surface profiles of a sequence): rows x cols, row-major;
+// `path` may name groups ("profiles/surface"), made as needed. cols = 0 writes a 1-D dataset of `rows`.
+struct TableArray {
+  std::string path, unit, description;
+  std::size_t rows = 0, cols = 0;
+  std::vector<double> values;
+};
+
 // Both throw std::invalid_argument when the columns differ in length or a name repeats, and
-// OutputError naming the file when it cannot be written.
-void write_table_csv(const std::filesystem::path& path, std::span<const TableColumn> columns);
+// OutputError naming the file when it cannot be written. units_in_header: the header names a
+// column with a unit "name [unit]" (the sequence table), else just "name" (the sweep table).
+void write_table_csv(const std::filesystem::path& path, std::span<const TableColumn> columns,
+                     bool units_in_header = false);
 void write_table_hdf5(const std::filesystem::path& path, std::span<const TableColumn> columns,
-                      std::span<const TableAttribute> root_attributes);
+                      std::span<const TableAttribute> root_attributes, std::span<const TableArray> arrays = {});
 
 // A real as the CSV writes it: the shortest text that reads back as the same double.
 std::string table_number_text(double x);

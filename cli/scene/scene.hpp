@@ -112,6 +112,24 @@ struct EndSpec {
   int contact_free_steps = 20;          // steps without a contact pair that end the contact
 };
 
+// One impact of a sequence: where and how the scene's impactor is launched. Its height is not
+// planned: it is set at launch, `gap` above the deformed surface under it (cli/sequence/launch.hpp).
+struct PlannedImpact {
+  double x = 0.0, z = 0.0;  // m, the centre of mass at launch (z = 0 in 2D)
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  // m/s
+  // As planned, for the table (NaN where the scene uses the other form: theta in 3D, the velocity vector).
+  double theta_deg = 0.0, speed = 0.0, impact_angle_deg = 0.0;
+};
+
+// [sequence]: sequential impacts of the one [[impactor]] on the target, the target carried over
+// from one impact to the next (docs/campaigns.md, Sequential impacts).
+struct SequenceSpec {
+  std::vector<PlannedImpact> impacts;  // in order, drawn values already drawn
+  std::uint64_t seed = 1;
+  bool cool_between_impacts = true;
+};
+
 struct Scene {
   std::filesystem::path file;            // as given to load_scene
   std::filesystem::path materials_file;  // resolved
@@ -131,6 +149,7 @@ struct Scene {
   OutputSpec output;
   EndSpec end;
   coupling::StabilityLimits stability;  // the divergence detector's limits
+  std::optional<SequenceSpec> sequence;  // set when the scene has a [sequence] table
 
   // The effective scene (after overrides, every default filled in, the material resolved) as TOML.
   std::string normalised;

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "cli/scene/toml_detail.hpp"
+#include "cli/scene/uniform_draw.hpp"
 
 namespace grit::sweep {
 
@@ -68,11 +69,7 @@ std::string value_label(const std::string& toml_text) {
   return toml_text;
 }
 
-double uniform_draw(std::uint64_t bits, double low, double high) {
-  const double u = static_cast<double>(bits >> 11) * 0x1.0p-53;  // exact: 53 bits fit a double
-  const double x = low + (high - low) * u;
-  return x < high ? x : std::nextafter(high, low);  // low + (high - low) u may round up to high
-}
+double uniform_draw(std::uint64_t bits, double low, double high) { return scene::uniform_draw(bits, low, high); }
 
 Variation parse_variation(std::string_view spec_text) {
   Variation v;

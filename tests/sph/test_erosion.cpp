@@ -1,6 +1,8 @@
 // Erosion and crater measures on constructed states with known answers.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "sph/erosion.hpp"
 #include "sph/lattice.hpp"
 
@@ -87,4 +89,44 @@ TEST(Erosion, EachBodyOfAFreeTargetIsBulk) {
   // A chunk torn off the second body is still debris.
   for (std::size_t i = 200; i < 210; ++i) p.position[i][1] += 5e-3;
   EXPECT_EQ(find_erosion(p, 1.5 * dx, sizes).eroded_particles, 10u);
+}
+
+// Removing particles (a sequence takes the eroded ones out between impacts): every allocated field
+// loses the same entries, in order; ids keep the lattice's numbering; unallocated fields stay empty.
+TEST(Particles, KeepOnlyCompactsEveryAllocatedFieldInOrder) {
+  Particles<2> p = slab();
+  const std::size_t n = p.size();
+  p.damage.assign(n, 0.0);
+  p.plastic_strain.assign(n, 0.0);
+  p.deviatoric_stress.assign(n, Mat<2>::Zero());
+  std::vector<bool> keep(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    keep[i] = i % 3 != 1;
+    p.damage[i] = 0.001 * static_cast<double>(i);
+    p.plastic_strain[i] = static_cast<double>(i);
+    p.deviatoric_stress[i] = Mat<2>::Constant(static_cast<double>(i));
+    p.velocity[i] = Vec<2>(static_cast<double>(i), -1.0);
+  }
+  const Particles<2> before = p;
+  const std::size_t removed = p.keep_only(keep);
+  EXPECT_EQ(removed, static_cast<std::size_t>(std::count(keep.begin(), keep.end(), false)));
+  ASSERT_EQ(p.size(), n - removed);
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!keep[i]) continue;
+    EXPECT_EQ(p.id[k], before.id[i]);
+    EXPECT_EQ(p.position[k], before.position[i]);
+    EXPECT_EQ(p.velocity[k], before.velocity[i]);
+    EXPECT_EQ(p.mass[k], before.mass[i]);
+    EXPECT_EQ(p.motion[k], before.motion[i]);
+    EXPECT_EQ(p.damage[k], before.damage[i]);
+    EXPECT_EQ(p.plastic_strain[k], before.plastic_strain[i]);
+    EXPECT_EQ(p.deviatoric_stress[k], before.deviatoric_stress[i]);
+    ++k;
+  }
+  p.for_each_field([&](const char* name, const char*, const auto& field) {
+    EXPECT_TRUE(field.empty() || field.size() == p.size()) << name;
+  });
+  EXPECT_TRUE(p.temperature.empty());
+  EXPECT_THROW(p.keep_only(std::vector<bool>(3, true)), std::invalid_argument);
 }

@@ -1,0 +1,216 @@
+#include "cli/run_loop.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <type_traits>
+
+#include "cli/output/pack.hpp"
+#include "coupling/stability_monitor.hpp"
+
+namespace grit::cli {
+
+namespace {
+
+volatile std::sig_atomic_t stop_requested = 0;
+extern "C" void request_stop(int) { stop_requested = 1; }
+
+// Flattens one particle field (scalars, vectors, tensors) into doubles; returns the components.
+template <class A>
+std::size_t flatten(const A& field, std::vector<double>& out) {
+  using T = typename A::value_type;
+  out.clear();
+  if constexpr (std::is_arithmetic_v<T> || std::is_enum_v<T>) {
+    for (const T& v : field) out.push_back(static_cast<double>(v));
+    return 1;
+  } else {
+    output::pack_row_major(field, out);
+    return output::components_of<T>();
+  }
+}
+
+}  // namespace
+
+StopOnSignal::StopOnSignal() {
+  stop_requested = 0;
+  previous_int_ = std::signal(SIGINT, request_stop);
+  previous_term_ = std::signal(SIGTERM, request_stop);
+}
+
+StopOnSignal::~StopOnSignal() {
+  std::signal(SIGINT, previous_int_);
+  std::signal(SIGTERM, previous_term_);
+}
+
+bool StopOnSignal::requested() { return stop_requested != 0; }
+
+Progress::Progress(double end_time, bool terminal, bool quiet)
+    : end_(end_time), terminal_(terminal), quiet_(quiet), start_(clock::now()), last_(start_) {}
+
+void Progress::restart(double end_time, long step, std::string label) {
+  end_ = end_time;
+  start_ = last_ = clock::now();
+  first_step_ = step;
+  label_ = std::move(label);
+}
+
+void Progress::update(double t, long step, bool force) {
+  if (quiet_) return;
+  const auto now = clock::now();
+  const double since = std::chrono::duration<double>(now - last_).count();
+  if (!force && since < (terminal_ ? 0.2 : 5.0)) return;
+  last_ = now;
+  const double wall = std::chrono::duration<double>(now - start_).count();
+  const double rate = wall > 0 ? static_cast<double>(step - first_step_) / wall : 0.0;
+  const double frac = std::clamp(t / end_, 0.0, 1.0);
+  const double eta = frac > 0 ? wall * (1 - frac) / frac : 0.0;
+  const char* label = label_.c_str();
+  const char* gap = label_.empty() ? "" : " ";
+  if (terminal_) {
+    const int width = 30, filled = static_cast<int>(frac * width);
+    std::fprintf(stderr, "\r%s%s[%.*s%*s] t = %9.3f us  step %8ld  %7.0f steps/s  ETA %6.0f s ", label, gap, filled,
+                 "##############################", width - filled, "", t * 1e6, step, rate, eta);
+  } else {
+    std::fprintf(stderr, "grit: %s%st = %.3f us (%.0f%%), step %ld, %.0f steps/s, ETA %.0f s\n", label, gap, t * 1e6,
+                 100 * frac, step, rate, eta);
+  }
+  std::fflush(stderr);
+}
+
+void Progress::finish() {
+  if (terminal_ && !quiet_) std::fprintf(stderr, "\n");
+}
+
+template <int D>
+void write_frame(output::Recorder& rec, const coupling::World<D>& world, const scene::Scene& sc, const Timeline& at,
+                 std::vector<double>& scratch) {
+  const auto& p = world.target().particles();
+  rec.begin_frame(at.time + world.time(), at.steps + world.steps(), p.size());
+  p.for_each_field([&](const char* name, const char* unit, const auto& field) {
+    const bool wanted = std::string_view(name) == "position" ||
+                        std::find(sc.output.fields.begin(), sc.output.fields.end(), name) != sc.output.fields.end();
+    if (!wanted || field.empty()) return;
+    const std::size_t components = flatten(field, scratch);
+    rec.write_field(name, scratch, components, unit);
+  });
+  rec.end_frame();
+}
+
+template <int D>
+void write_sample(output::Recorder& rec, const coupling::World<D>& world, const Timeline& at) {
+  rec.begin_sample(at.time + world.time());
+  for (std::size_t k = 0; k < world.impactor_count(); ++k) {
+    const std::string base = "impactor_" + std::to_string(k) + "/";
+    const auto pose = world.pose(k);
+    auto put = [&](const std::string& name, const Eigen::Vector3d& v, const char* unit) {
+      rec.append_series(base + name, std::span<const double>(v.data(), 3), unit);
+    };
+    put("position", pose.position, "m");
+    put("velocity", world.linear_velocity(k), "m/s");
+    put("angular_velocity", world.angular_velocity(k), "rad/s");
+    put("force", world.contact().loads()[k].force, D == 2 ? "N/m" : "N");
+    put("torque", world.contact().loads()[k].torque, D == 2 ? "N m/m" : "N m");
+    const Eigen::Vector4d q(pose.orientation.w(), pose.orientation.x(), pose.orientation.y(), pose.orientation.z());
+    rec.append_series(base + "orientation", std::span<const double>(q.data(), 4), "1 (w, x, y, z)");
+  }
+  const coupling::EnergyBudget e = world.energy();
+  const char* J = D == 2 ? "J/m" : "J";
+  rec.append_series("energy/impactor_translational", e.impactor_translational, J);
+  rec.append_series("energy/impactor_rotational", e.impactor_rotational, J);
+  rec.append_series("energy/target_kinetic", e.target_kinetic, J);
+  rec.append_series("energy/target_internal", e.target_internal, J);
+  rec.append_series("energy/plastic_work", e.plastic_work, J);
+  rec.append_series("energy/contact_work", e.contact_work, J);
+  rec.append_series("energy/contact_spring", e.contact_spring, J);
+  rec.append_series("energy/damping_loss", e.damping_loss, J);
+  rec.append_series("energy/friction_loss", e.friction_loss, J);
+  rec.append_series("energy/gravity_work", e.gravity_work, J);
+  rec.append_series("energy/balance_error", e.balance_error(), J);
+  rec.append_series("contact/pairs", static_cast<double>(world.contact().pairs().size()), "1");
+  rec.append_series("contact/deepest_penetration", world.contact().deepest_penetration(), "m");
+  rec.append_series("time_step", world.last_time_step(), "s");
+  if (at.impact >= 0) rec.append_series("sequence/impact", static_cast<double>(at.impact), "1");
+  rec.end_sample();
+}
+
+template <int D>
+void start_loop(output::Recorder& rec, const coupling::World<D>& world, const scene::Scene& sc, const Timeline& at,
+                LoopState& loop, bool first_frame, std::vector<double>& scratch) {
+  if (first_frame) write_frame(rec, world, sc, at, scratch);
+  write_sample(rec, world, at);
+  loop.next_frame_time = sc.output.interval ? *sc.output.interval : std::numeric_limits<double>::infinity();
+  loop.next_frame_step = sc.output.every_steps ? *sc.output.every_steps : std::numeric_limits<long>::max();
+}
+
+template <int D>
+LoopEnd step_until_end(coupling::World<D>& world, const scene::Scene& sc, LoopState& loop, output::Recorder& rec,
+                       const Timeline& at, Progress& progress, bool checkpoint_at_end,
+                       const std::function<void()>& save) {
+  // Frames every `interval` seconds, or every `every_steps` steps, or (neither) first and last only.
+  const bool by_interval = sc.output.interval.has_value();
+  const bool by_steps = sc.output.every_steps.has_value();
+  const long sample_every = 10;
+  std::vector<double> scratch;
+  LoopEnd end;
+  end.end_reason = "end.time";
+  coupling::StabilityMonitor<D> monitor(world, sc.stability);
+  try {
+    while (true) {
+      world.step();
+      monitor.enforce(world);
+      if (world.in_contact()) {
+        loop.contact_seen = true;
+        loop.quiet_steps = 0;
+        loop.end_time = std::numeric_limits<double>::quiet_NaN();
+      } else if (loop.contact_seen && ++loop.quiet_steps == sc.end.contact_free_steps && sc.end.after_contact) {
+        loop.end_time = world.time() + *sc.end.after_contact;
+      }
+      const bool frame_due = world.time() >= loop.next_frame_time || world.steps() >= loop.next_frame_step;
+      bool done = false;
+      if (sc.end.time && world.time() >= *sc.end.time) done = true, end.end_reason = "end.time";
+      if (!std::isnan(loop.end_time) && world.time() >= loop.end_time) done = true, end.end_reason = "end.after_contact";
+      if (!done && world.time() >= sc.end.max_time) done = true, end.end_reason = "end.max_time";
+      if (!done && StopOnSignal::requested()) done = true, end.end_reason = "interrupted";
+      if (frame_due || done) {
+        write_frame(rec, world, sc, at, scratch);
+        if (by_interval)
+          while (loop.next_frame_time <= world.time()) loop.next_frame_time += *sc.output.interval;
+        if (by_steps) loop.next_frame_step = world.steps() + *sc.output.every_steps;
+      }
+      if (frame_due || done || world.steps() % sample_every == 0) write_sample(rec, world, at);
+      const bool periodic = sc.output.checkpoint_every_steps && world.steps() % *sc.output.checkpoint_every_steps == 0;
+      if (periodic || (done && (checkpoint_at_end || end.end_reason == "interrupted"))) {
+        save();
+        end.last_checkpoint_step = world.steps();
+      }
+      progress.update(world.time(), world.steps(), done);
+      if (done) break;
+    }
+  } catch (const std::exception& e) {
+    // Keep what was written: every committed frame and sample stays readable; add the state reached.
+    end.failure = e.what();
+    end.end_reason = "error";
+    try {
+      write_frame(rec, world, sc, at, scratch);
+    } catch (...) {
+    }
+  }
+  return end;
+}
+
+template void write_frame<2>(output::Recorder&, const coupling::World<2>&, const scene::Scene&, const Timeline&,
+                             std::vector<double>&);
+template void write_frame<3>(output::Recorder&, const coupling::World<3>&, const scene::Scene&, const Timeline&,
+                             std::vector<double>&);
+template void write_sample<2>(output::Recorder&, const coupling::World<2>&, const Timeline&);
+template void write_sample<3>(output::Recorder&, const coupling::World<3>&, const Timeline&);
+template void start_loop<2>(output::Recorder&, const coupling::World<2>&, const scene::Scene&, const Timeline&,
+                            LoopState&, bool, std::vector<double>&);
+template void start_loop<3>(output::Recorder&, const coupling::World<3>&, const scene::Scene&, const Timeline&,
+                            LoopState&, bool, std::vector<double>&);
+template LoopEnd step_until_end<2>(coupling::World<2>&, const scene::Scene&, LoopState&, output::Recorder&,
+                                   const Timeline&, Progress&, bool, const std::function<void()>&);
+template LoopEnd step_until_end<3>(coupling::World<3>&, const scene::Scene&, LoopState&, output::Recorder&,
+                                   const Timeline&, Progress&, bool, const std::function<void()>&);
+
+}  // namespace grit::cli

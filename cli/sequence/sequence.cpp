@@ -1,0 +1,467 @@
+#include "cli/sequence/sequence.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <memory>
+#include <numbers>
+
+#include "cli/output/checkpoint.hpp"
+#include "cli/output/recorder.hpp"
+#include "cli/run_loop.hpp"
+#include "cli/scene/target_builder.hpp"
+#include "cli/scene/world_builder.hpp"
+#include "cli/sequence/carry.hpp"
+#include "cli/sequence/launch.hpp"
+#include "cli/sequence/table.hpp"
+#include "sph/byte_stream.hpp"
+#include "sph/erosion.hpp"
+
+namespace grit::cli {
+
+namespace {
+
+constexpr std::uint64_t sequence_magic = 0x3151455354495247ull;  // "GRITSEQ1"
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+// The sequence's own progress, carried by checkpoints as raw bytes.
+struct SequenceClock {
+  std::int64_t impact = 0;   // the impact in progress, from 0; the impact count once complete
+  double time = 0.0;         // s, the sequence's clock at that impact's launch
+  std::int64_t steps = 0;    // steps of the impacts before it
+  double initial_mass = 0.0;  // kg (kg/m in 2D), of the undeformed target
+  std::int64_t initial_particles = 0;
+  double eroded_mass = 0.0;  // detached and removed in the impacts ended
+  std::int64_t eroded_particles = 0;
+  double plastic_work = 0.0;         // J (J/m), dissipated in the impacts ended
+  double launch_y = 0.0, surface_y = 0.0;  // m, of the impact in progress (launch.hpp)
+  double launch_plastic_work = 0.0;  // J (J/m), the target's sum m w_p at that launch
+};
+
+template <int D>
+void save_particles(sph::ByteWriter& out, const sph::Particles<D>& p) {
+  out.value<std::uint64_t>(p.size());
+  p.for_each_field([&](const char* name, const char*, const auto& field) {
+    out.text(name);
+    out.array(field);
+  });
+}
+
+template <int D>
+sph::Particles<D> load_particles(sph::ByteReader& in, const std::string& origin) {
+  sph::Particles<D> p;
+  const auto n = in.value<std::uint64_t>();
+  p.for_each_field([&](const char* name, const char*, auto& field) {
+    const std::string stored = in.text();
+    if (stored != name) throw std::runtime_error(origin + ": field '" + stored + "' where '" + name + "' was expected");
+    in.array(field);
+    if (!field.empty() && field.size() != n)
+      throw std::runtime_error(origin + ": field '" + std::string(name) + "' has " + std::to_string(field.size()) +
+                               " entries for " + std::to_string(n) + " particles");
+  });
+  return p;
+}
+
+template <int D>
+double mass_of(const sph::Particles<D>& p) {
+  double m = 0.0;
+  for (const double mi : p.mass) m += mi;
+  return m;
+}
+
+template <int D>
+double plastic_work_of(const sph::Particles<D>& p) {
+  double w = 0.0;
+  for (std::size_t i = 0; i < p.plastic_work.size(); ++i) w += p.mass[i] * p.plastic_work[i];
+  return w;
+}
+
+template <int D>
+class SequenceRun {
+ public:
+  SequenceRun(const scene::Scene& sc, const RunOptions& o, bool quiet)
+      : sc_(sc), o_(o), quiet_(quiet), seq_(*sc.sequence), dx_(sc.target.resolution),
+        checkpoint_path_(o.out / "checkpoint.grit") {
+    // The undeformed lattice, by particle id: the crater's reference.
+    sph::Particles<D> initial = scene::build_target_particles<D>(sc);
+    original_by_id_.resize(initial.size());
+    for (std::size_t i = 0; i < initial.size(); ++i) original_by_id_[initial.id[i]] = initial.position[i];
+    const sph::CraterProfile flat = crater_of(initial, std::vector<bool>(initial.size(), true));
+    profiles_.x_min = flat.x_min;
+    profiles_.bin_width = flat.bin_width;
+    profiles_.original_surface = flat.original_surface;
+    if (o.restart) {
+      restore(*o.restart);
+    } else {
+      clock_.initial_mass = mass_of(initial);
+      clock_.initial_particles = static_cast<std::int64_t>(initial.size());
+      profiles_.rows.push_back(flat.surface);
+      launch(0, std::move(initial));
+    }
+  }
+
+  RunResult run();
+
+ private:
+  sph::CraterProfile crater_of(const sph::Particles<D>& p, const std::vector<bool>& attached) const {
+    sph::Array<sph::Vec<D>> original(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) original[i] = original_by_id_[p.id[i]];
+    return sph::crater_profile(p, attached, original, dx_);
+  }
+
+  // The profile on the bins of the undeformed target (they shift if an edge column was eroded).
+  std::vector<double> on_original_bins(const sph::CraterProfile& c) const {
+    std::vector<double> row(profiles_.rows.front().size(), nan);
+    const long offset = std::lround((c.x_min - profiles_.x_min) / profiles_.bin_width);
+    for (std::size_t j = 0; j < c.surface.size(); ++j) {
+      const long to = static_cast<long>(j) + offset;
+      if (to >= 0 && to < static_cast<long>(row.size())) row[static_cast<std::size_t>(to)] = c.surface[j];
+    }
+    return row;
+  }
+
+  // The scene's impactor as impact k launches it.
+  scene::ImpactorSpec launched(std::size_t k, double centre_y) const {
+    scene::ImpactorSpec imp = sc_.impactors[0];
+    const scene::PlannedImpact& p = seq_.impacts[k];
+    imp.position = Eigen::Vector3d(p.x, centre_y, D == 3 ? p.z : 0.0);
+    imp.orientation = p.orientation;
+    imp.velocity = p.velocity;
+    if (D == 2) imp.theta_deg = p.theta_deg;
+    if (imp.speed) {
+      imp.speed = p.speed;
+      imp.impact_angle_deg = p.impact_angle_deg;
+    }
+    return imp;
+  }
+
+  // Impact k starts: the impactor placed over the carried target, a new world from them.
+  void launch(std::size_t k, sph::Particles<D> particles) {
+    const scene::PlannedImpact& p = seq_.impacts[k];
+    const Launch l = launch_height<D>(*sc_.impactors[0].shape, p.orientation, p.x, p.z, particles, dx_,
+                                      *sc_.impactors[0].gap);
+    clock_.impact = static_cast<std::int64_t>(k);
+    clock_.launch_y = l.centre_y;
+    clock_.surface_y = l.surface_y;
+    build(k, std::move(particles));
+    // As the target holds them: with the fields of every effect allocated.
+    launch_particles_ = world_->target().particles();
+    clock_.launch_plastic_work = plastic_work_of(launch_particles_);
+    loop_ = LoopState{};
+    loop_.scene_hash = sc_.hash;
+  }
+
+  void build(std::size_t k, sph::Particles<D> particles) {
+    spec_ = launched(k, clock_.launch_y);
+    world_ = scene::build_world<D>(sc_, std::move(particles), std::span<const scene::ImpactorSpec>(&spec_, 1));
+  }
+
+  std::vector<std::byte> payload(bool complete) const {
+    sph::ByteWriter out;
+    out.value(sequence_magic);
+    out.value(sc_.hash);
+    out.value(clock_);
+    out.array(rows_);
+    out.value<std::uint64_t>(profiles_.rows.size());
+    for (const auto& row : profiles_.rows) out.array(row);
+    out.value<std::uint8_t>(complete ? 1 : 0);
+    if (!complete) {
+      save_particles(out, launch_particles_);
+      out.value(loop_);
+      out.array(world_->save_state());
+    }
+    const auto& b = out.bytes();
+    return {reinterpret_cast<const std::byte*>(b.data()), reinterpret_cast<const std::byte*>(b.data()) + b.size()};
+  }
+
+  void save(bool complete) const { output::write_checkpoint(checkpoint_path_, payload(complete)); }
+
+  void restore(const std::filesystem::path& file) {
+    const std::string origin = file.string();
+    const std::vector<std::byte> bytes = output::read_checkpoint(file);
+    sph::ByteReader in({reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()});
+    if (in.value<std::uint64_t>() != sequence_magic)
+      throw std::runtime_error(origin + ": not a checkpoint of a grit sequence (this scene has [sequence])");
+    const auto hash = in.value<std::uint64_t>();
+    if (hash != sc_.hash) {
+      char text[17];
+      std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash));
+      throw std::runtime_error(origin + ": written for another scene (hash " + text + ", this scene " + sc_.hash_hex() +
+                               ")");
+    }
+    clock_ = in.value<SequenceClock>();
+    in.array(rows_);
+    const auto profile_count = in.value<std::uint64_t>();
+    profiles_.rows.assign(profile_count, {});
+    for (auto& row : profiles_.rows) in.array(row);
+    const bool complete = in.value<std::uint8_t>() != 0;
+    if (complete)
+      throw std::runtime_error(origin + ": the sequence is complete (" + std::to_string(clock_.impact) +
+                               " impacts): nothing to continue");
+    if (clock_.impact < 0 || clock_.impact >= static_cast<std::int64_t>(seq_.impacts.size()) ||
+        profiles_.rows.size() != rows_.size() + 1)
+      throw std::runtime_error(origin + ": the sequence's state is damaged (impact " + std::to_string(clock_.impact) +
+                               " of " + std::to_string(seq_.impacts.size()) + ")");
+    launch_particles_ = load_particles<D>(in, origin);
+    loop_ = in.value<LoopState>();
+    std::vector<std::uint8_t> state;
+    in.array(state);
+    if (!in.done()) throw std::runtime_error(origin + ": trailing bytes after the sequence's state");
+    build(static_cast<std::size_t>(clock_.impact), launch_particles_);
+    world_->restore_state(state);
+  }
+
+  void write_table() const {
+    const std::vector<output::TableAttribute> attributes = {
+        {"format", std::string("grit-sequence")},
+        {"format_version", std::int64_t{1}},
+        {"grit_version", std::string(GRIT_VERSION)},
+        {"scene", sc_.file.string()},
+        {"scene_hash", sc_.hash_hex()},
+        {"impacts_planned", static_cast<std::int64_t>(seq_.impacts.size())},
+        {"impacts_in_table", static_cast<std::int64_t>(rows_.size())},
+        {"seed", static_cast<std::int64_t>(seq_.seed)},
+        {"initial_target_mass", clock_.initial_mass},
+    };
+    write_sequence_table(o_.out, rows_, profiles_, D, attributes);
+  }
+
+  // The row of the impact just ended (world_ at its end); the carried target follows in finish_row.
+  SequenceRow measure(const Summary& s, const sph::Erosion& erosion, const LoopEnd& end, double wall) const {
+    const scene::PlannedImpact& p = seq_.impacts[static_cast<std::size_t>(clock_.impact)];
+    SequenceRow r;
+    r.impact = clock_.impact + 1;
+    r.x = p.x;
+    r.z = D == 3 ? p.z : 0.0;
+    r.theta_deg = D == 2 ? p.theta_deg : nan;
+    r.orientation = {spec_.orientation.w(), spec_.orientation.x(), spec_.orientation.y(), spec_.orientation.z()};
+    r.speed = p.speed;
+    r.impact_angle_deg = p.impact_angle_deg;
+    r.launch_y = clock_.launch_y;
+    r.surface_y = clock_.surface_y;
+    const ImpactorSummary& m = s.impactors.front();
+    for (int c = 0; c < 3; ++c) {
+      r.rebound_velocity[static_cast<std::size_t>(c)] = m.rebound_velocity[c];
+      r.angular_velocity[static_cast<std::size_t>(c)] = m.angular_velocity[c];
+    }
+    r.rebound_speed = m.rebound_speed;
+    r.rebound_angle_deg = m.rebound_angle_deg;
+    r.restitution = m.restitution;
+    r.crater_depth = s.crater.depth;
+    r.crater_length = s.crater.length;
+    r.crater_lip_height = s.crater.lip_height;
+    r.crater_area = s.crater.area;
+    r.eroded_mass = erosion.eroded_mass;
+    r.eroded_particles = static_cast<std::int64_t>(erosion.eroded_particles);
+    r.plastic_work = world_->energy().plastic_work - clock_.launch_plastic_work;
+    const auto& strain = world_->target().particles().plastic_strain;
+    r.max_plastic_strain = strain.empty() ? 0.0 : *std::max_element(strain.begin(), strain.end());
+    r.end_code = end_reason_code(end.end_reason);
+    r.steps = world_->steps();
+    r.simulated_time = world_->time();
+    r.end_time = clock_.time + world_->time();
+    r.wall_time = wall;
+    return r;
+  }
+
+  Summary impact_summary(const sph::Erosion& erosion, const sph::CraterProfile& crater, double wall,
+                         const LoopEnd& end) const {
+    scene::Scene one = sc_;
+    one.impactors = {spec_};
+    return summarise(one, *world_, {spec_.velocity}, erosion, crater, wall, end.end_reason, end.failure);
+  }
+
+  void add_stage_seconds() {
+    for (const auto& e : world_->target().timers().entries()) stage_seconds_[e.name] += e.seconds;
+  }
+
+  const scene::Scene& sc_;
+  const RunOptions& o_;
+  bool quiet_;
+  const scene::SequenceSpec& seq_;
+  double dx_;
+  std::filesystem::path checkpoint_path_;
+  sph::Array<sph::Vec<D>> original_by_id_;
+  SequenceClock clock_;
+  std::vector<SequenceRow> rows_;
+  SurfaceProfiles profiles_;
+  sph::Particles<D> launch_particles_;  // the target at the launch of the impact in progress
+  scene::ImpactorSpec spec_;            // the impactor of the impact in progress
+  std::unique_ptr<coupling::World<D>> world_;
+  LoopState loop_;
+  std::map<std::string, double> stage_seconds_;  // summed over the impacts of this start
+  Summary last_;                                 // of the last impact that ended
+  std::size_t final_particles_ = 0;              // the target after it
+  double final_mass_ = 0.0;
+};
+
+template <int D>
+RunResult SequenceRun<D>::run() {
+  const std::size_t impacts = seq_.impacts.size();
+  const bool resumed = o_.restart.has_value();
+  output::Recorder rec = resumed ? output::Recorder::resume(o_.out, D, clock_.time + world_->time())
+                                 : output::Recorder::create(o_.out, D);
+  rec.set_attribute("grit_version", GRIT_VERSION);
+  rec.set_attribute("scene", sc_.file.string());
+  rec.set_attribute("scene_hash", sc_.hash_hex());
+  rec.set_attribute("rigid_backend", sc_.rigid_backend);
+  const std::vector<std::string> active = sc_.target.model.effects.active();
+  rec.set_attribute("active_effects", std::span<const std::string>(active));
+  rec.set_attribute("particle_spacing", sc_.target.resolution);
+  rec.set_attribute("sequence_impacts", static_cast<std::int64_t>(impacts));
+  std::vector<double> scratch;
+  if (!resumed) start_loop(rec, *world_, sc_, Timeline{0.0, 0, 1}, loop_, true, scratch);
+  write_table();
+
+  const double end_time = sc_.end.time ? *sc_.end.time : sc_.end.max_time;
+  Progress progress(end_time, isatty(STDERR_FILENO) != 0, quiet_);
+  const auto wall0 = std::chrono::steady_clock::now();
+  LoopEnd end;
+  bool inside = false;  // stopped inside an impact (interrupted): world_ holds its state
+  {
+    const StopOnSignal stop;
+    for (std::size_t k = static_cast<std::size_t>(clock_.impact); k < impacts; ++k) {
+      const Timeline at{clock_.time, static_cast<long>(clock_.steps), static_cast<int>(k + 1)};
+      progress.restart(end_time, world_->steps(),
+                       "impact " + std::to_string(k + 1) + "/" + std::to_string(impacts));
+      const auto impact0 = std::chrono::steady_clock::now();
+      end = step_until_end(*world_, sc_, loop_, rec, at, progress, false, [&] { save(false); });
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - impact0).count();
+      add_stage_seconds();
+      if (end.end_reason == "interrupted") {
+        inside = true;
+        break;
+      }
+      // The impact has ended (or failed): measure it, then carry the target over.
+      const sph::Particles<D>& p = world_->target().particles();
+      const sph::Erosion erosion = sph::find_erosion(p, 1.5 * dx_, sc_.target.body_particles);
+      const sph::CraterProfile crater = crater_of(p, erosion.attached);
+      last_ = impact_summary(erosion, crater, wall, end);
+      SequenceRow row = measure(last_, erosion, end, wall);
+      sph::Particles<D> carried = p;
+      const Carried c = carry_over<D>(carried, erosion.attached, launch_particles_.plastic_work,
+                                      {seq_.cool_between_impacts, sc_.target.initial_temperature});
+      clock_.eroded_mass += c.removed_mass;
+      clock_.eroded_particles += static_cast<std::int64_t>(c.removed);
+      clock_.plastic_work += row.plastic_work;
+      clock_.time += world_->time();
+      clock_.steps += world_->steps();
+      row.cumulative_eroded_mass = clock_.eroded_mass;
+      row.cumulative_eroded_particles = clock_.eroded_particles;
+      row.target_mass = mass_of(carried);
+      row.target_particles = static_cast<std::int64_t>(carried.size());
+      rows_.push_back(row);
+      profiles_.rows.push_back(on_original_bins(crater));
+      write_table();
+      final_particles_ = carried.size();
+      final_mass_ = row.target_mass;
+      if (end.end_reason == "error") break;
+      if (k + 1 < impacts) {
+        launch(k + 1, std::move(carried));
+        start_loop(rec, *world_, sc_, Timeline{clock_.time, static_cast<long>(clock_.steps), static_cast<int>(k + 2)},
+                   loop_, false, scratch);
+        save(false);
+      } else {
+        clock_.impact = static_cast<std::int64_t>(impacts);
+        save(true);
+      }
+    }
+  }
+  progress.finish();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  rec.close();
+
+  // summary.json: the sequence as a whole (SequenceTotals), the last impact's kinematics.
+  Summary s;
+  SequenceTotals t;
+  t.eroded_mass = clock_.eroded_mass;
+  t.eroded_particles = static_cast<std::size_t>(clock_.eroded_particles);
+  if (inside) {
+    // Stopped inside an impact: what it has detached so far counts, nothing is removed yet.
+    const sph::Particles<D>& p = world_->target().particles();
+    const sph::Erosion erosion = sph::find_erosion(p, 1.5 * dx_, sc_.target.body_particles);
+    s = impact_summary(erosion, crater_of(p, erosion.attached), wall, end);
+    t.eroded_mass += erosion.eroded_mass;
+    t.eroded_particles += erosion.eroded_particles;
+    t.target_particles = p.size();
+    t.target_mass = mass_of(p);
+    t.plastic_work = clock_.plastic_work + world_->energy().plastic_work - clock_.launch_plastic_work;
+    s.steps = static_cast<long>(clock_.steps) + world_->steps();
+    s.simulated_time = clock_.time + world_->time();
+  } else {
+    s = last_;
+    t.target_particles = final_particles_;
+    t.target_mass = final_mass_;
+    t.plastic_work = clock_.plastic_work;
+    s.steps = static_cast<long>(clock_.steps);
+    s.simulated_time = clock_.time;
+  }
+  t.impacts_planned = impacts;
+  t.impacts_done = rows_.size();
+  t.initial_target_mass = clock_.initial_mass;
+  t.initial_particles = static_cast<std::size_t>(clock_.initial_particles);
+  s.end_reason = end.end_reason;
+  s.failure = end.failure;
+  s.wall_time = wall;
+  s.particles = t.target_particles;
+  s.eroded_mass = t.eroded_mass;
+  s.eroded_particles = t.eroded_particles;
+  s.stage_seconds.assign(stage_seconds_.begin(), stage_seconds_.end());
+  s.sequence = t;
+  write_summary(o_.out / "summary.json", s);
+  if (!quiet_) print_summary(std::cout, s);
+  if (!end.failure.empty()) {
+    std::cerr << "grit: impact " << clock_.impact + 1 << " of the sequence stopped at t = " << world_->time()
+              << " s after its launch, step " << world_->steps() << ": " << end.failure << "\n  every frame written so far, "
+              << "and the state reached, are in " << (o_.out / "result.h5").string() << "; the impacts before it are in "
+              << (o_.out / "sequence.csv").string() << "\n  last good checkpoint: " << checkpoint_path_.string()
+              << " (written at the launch of an impact, and every output.checkpoint_every_steps steps)\n";
+    return {2, s};
+  }
+  if (inside) {
+    std::cerr << "grit: interrupted in impact " << clock_.impact + 1 << " of " << impacts << ", step "
+              << world_->steps() << "; continue with --restart " << checkpoint_path_.string() << "\n";
+    return {130, s};
+  }
+  return {0, s};
+}
+
+}  // namespace
+
+template <int D>
+RunResult run_sequence(const scene::Scene& sc, const RunOptions& o, bool quiet) {
+  SequenceRun<D> run(sc, o, quiet);
+  return run.run();
+}
+
+template RunResult run_sequence<2>(const scene::Scene&, const RunOptions&, bool);
+template RunResult run_sequence<3>(const scene::Scene&, const RunOptions&, bool);
+
+void print_sequence_plan(std::ostream& out, const scene::Scene& sc) {
+  const scene::SequenceSpec& seq = *sc.sequence;
+  out << "  sequence: " << seq.impacts.size() << " impacts (seed " << seq.seed << ", "
+      << (seq.cool_between_impacts ? "cooled" : "adiabatic") << " between impacts)\n";
+  out << std::setprecision(6);
+  for (std::size_t k = 0; k < seq.impacts.size(); ++k) {
+    const scene::PlannedImpact& p = seq.impacts[k];
+    out << "    " << k + 1 << ": x = " << p.x * 1e3 << " mm";
+    if (sc.dimension == 3) out << ", z = " << p.z * 1e3 << " mm";
+    if (sc.dimension == 2) {
+      out << ", theta = " << p.theta_deg << " deg";
+    } else {
+      out << ", orientation (w, x, y, z) = (" << p.orientation.w() << ", " << p.orientation.x() << ", "
+          << p.orientation.y() << ", " << p.orientation.z() << ")";
+    }
+    out << ", velocity (" << p.velocity.x() << ", " << p.velocity.y();
+    if (sc.dimension == 3) out << ", " << p.velocity.z();
+    out << ") m/s\n";
+  }
+}
+
+}  // namespace grit::cli

@@ -1,0 +1,60 @@
+#pragma once
+// The table of a sequence, one row per ended impact: DIR/sequence.csv (units in the header) and
+// DIR/sequence.h5 (the same columns with units, and the surface profile after each impact under
+// /profiles). Columns and layout: docs/campaigns.md, Sequential impacts.
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "cli/output/table_file.hpp"
+
+namespace grit::cli {
+
+// One impact, as measured when it ended. Trivially copyable: checkpoints store rows as bytes.
+struct SequenceRow {
+  std::int64_t impact = 0;  // 1, 2, ...
+  double x = 0.0, z = 0.0;  // m, the centre of mass at launch
+  double theta_deg = 0.0;   // 2D orientation (NaN in 3D)
+  std::array<double, 4> orientation{1.0, 0.0, 0.0, 0.0};  // w, x, y, z
+  double speed = 0.0, impact_angle_deg = 0.0;  // as launched (NaN: the velocity form)
+  double launch_y = 0.0;   // m, the centre of mass's height at launch
+  double surface_y = 0.0;  // m, the highest particle top under the footprint at launch
+  std::array<double, 3> rebound_velocity{}, angular_velocity{};  // m/s, rad/s, at the end
+  double rebound_speed = 0.0, rebound_angle_deg = 0.0, restitution = 0.0;
+  double crater_depth = 0.0, crater_length = 0.0, crater_lip_height = 0.0, crater_area = 0.0;  // m, m, m, m^2
+  double eroded_mass = 0.0;  // kg (kg/m in 2D), detached in this impact
+  std::int64_t eroded_particles = 0;
+  double cumulative_eroded_mass = 0.0;
+  std::int64_t cumulative_eroded_particles = 0;
+  double target_mass = 0.0;  // after the detached material is removed
+  std::int64_t target_particles = 0;
+  double plastic_work = 0.0;  // J (J/m in 2D), dissipated in this impact
+  double max_plastic_strain = 0.0;
+  std::int32_t end_code = 0;  // end_reason_code()
+  std::int64_t steps = 0;
+  double simulated_time = 0.0;  // s, of this impact
+  double end_time = 0.0;        // s, on the sequence's clock
+  double wall_time = 0.0;       // s
+};
+
+// "end.time", "end.after_contact", "end.max_time", "error" and back.
+std::int32_t end_reason_code(const std::string& reason);
+std::string end_reason_text(std::int32_t code);
+
+// The surface after each impact on the bins of the undeformed target: row 0 before the first
+// impact, row k after impact k; NaN where a bin holds no attached particle.
+struct SurfaceProfiles {
+  double x_min = 0.0, bin_width = 0.0;  // m: bin j spans x_min + [j, j + 1) bin_width
+  double original_surface = 0.0;        // m
+  std::vector<std::vector<double>> rows;
+};
+
+std::vector<output::TableColumn> sequence_columns(const std::vector<SequenceRow>& rows, int dimension);
+// Writes DIR/sequence.csv and DIR/sequence.h5 (both atomically).
+void write_sequence_table(const std::filesystem::path& directory, const std::vector<SequenceRow>& rows,
+                          const SurfaceProfiles& profiles, int dimension,
+                          const std::vector<output::TableAttribute>& attributes);
+
+}  // namespace grit::cli

@@ -1,0 +1,16 @@
+# Sequential impacts on one target (cli/sequence/, docs/campaigns.md): the plan, its validation,
+# the launch above the deformed surface and the carry-over without runs; then real sequences on
+# tests/sequence/small_sequence.toml (600 particles, 3 impacts, a few seconds each test).
+find_package(HDF5 REQUIRED COMPONENTS C)
+set(scene "${CMAKE_CURRENT_SOURCE_DIR}/small_sequence.toml")
+
+grit_test(test_sequence_parts SOURCES test_sequence_parts.cpp LIBS grit_app)
+target_compile_definitions(test_sequence_parts PRIVATE GRIT_SEQUENCE_SCENE="${scene}"
+  GRIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+grit_test(test_sequence_run
+  SOURCES test_sequence_run.cpp ${PROJECT_SOURCE_DIR}/tests/output/h5_read.cpp
+  LIBS grit_app ${HDF5_C_LIBRARIES})
+target_include_directories(test_sequence_run SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS})
+target_compile_definitions(test_sequence_run PRIVATE ${HDF5_C_DEFINITIONS} GRIT_SEQUENCE_SCENE="${scene}"
+  GRIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
