@@ -29,6 +29,14 @@ std::size_t flatten(const A& field, std::vector<double>& out) {
   }
 }
 
+// Every moving impactor leaves the target: its centre of mass moves up.
+template <int D>
+bool moving_away(const coupling::World<D>& world) {
+  for (std::size_t k = 0; k < world.impactor_count(); ++k)
+    if (!world.fixed(k) && !(world.linear_velocity(k).y() > 0.0)) return false;
+  return true;
+}
+
 }  // namespace
 
 StopOnSignal::StopOnSignal() {
@@ -162,7 +170,8 @@ LoopEnd step_until_end(coupling::World<D>& world, const scene::Scene& sc, LoopSt
         loop.contact_seen = true;
         loop.quiet_steps = 0;
         loop.end_time = std::numeric_limits<double>::quiet_NaN();
-      } else if (loop.contact_seen && ++loop.quiet_steps == sc.end.contact_free_steps && sc.end.after_contact) {
+      } else if (loop.contact_seen && ++loop.quiet_steps >= sc.end.contact_free_steps && sc.end.after_contact &&
+                 std::isnan(loop.end_time) && (!sc.end.moving_away || moving_away(world))) {
         loop.end_time = world.time() + *sc.end.after_contact;
       }
       const bool frame_due = world.time() >= loop.next_frame_time || world.steps() >= loop.next_frame_step;

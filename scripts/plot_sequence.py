@@ -89,7 +89,7 @@ def plot_profiles(columns, attrs, x, surface, out):
                 ls="--" if r == 0 else "-", label=name)
     for k, xk in zip(columns["impact"], columns["x"]):
         ax.axvline(xk * 1e3, color="grey", lw=0.5, alpha=0.5)
-        ax.annotate(str(k), (xk * 1e3, 1.0), xycoords=("data", "axes fraction"), ha="center", va="top", fontsize=8)
+        ax.annotate(str(k), (xk * 1e3, 0.97), xycoords=("data", "axes fraction"), ha="center", va="top", fontsize=8)
     ax.set_xlabel("x [mm]")
     ax.set_ylabel("surface - original [um]")
     ax.set_title("surface after each impact (grey: impact positions, x of the centre of mass at launch)")

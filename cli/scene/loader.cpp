@@ -397,6 +397,9 @@ class Loader {
       problem(e.node("max_time"), "key 'end.max_time' is used only with end.after_contact: end.time is the end");
     if (end.time && e.has("contact_free_steps"))
       problem(e.node("contact_free_steps"), "key 'end.contact_free_steps' is used only with end.after_contact");
+    end.moving_away = e.boolean("moving_away");
+    if (end.time && e.has("moving_away"))
+      problem(e.node("moving_away"), "key 'end.moving_away' is used only with end.after_contact");
     if (end.after_contact && !max_time)
       problems_.add(e.table(), display_,
                     "key 'end.after_contact' needs key 'end.max_time' (s): the latest end, should contact never end");

@@ -110,6 +110,7 @@ struct EndSpec {
   std::optional<double> after_contact;  // s: stop this long after contact has ended
   double max_time = 0.0;                // s: the hard limit (= time when time is given)
   int contact_free_steps = 20;          // steps without a contact pair that end the contact
+  bool moving_away = false;             // with after_contact: only once every moving impactor moves up (v_y > 0)
 };
 
 // One impact of a sequence: where and how the scene's impactor is launched. Its height is not

@@ -673,6 +673,11 @@ std::vector<KeySpec> build_schema() {
           .ge(1)
           .le(1000000)
           .doc("With after_contact: contact has ended once no pair is in contact for this many steps in a row."));
+  add(Key("end.moving_away", T::boolean)
+          .def("false")
+          .doc("With after_contact: contact counts as ended only once, in addition, every moving impactor moves away "
+               "from the target (velocity y > 0), so that an impactor that grazes a lip or leaves a corner contact "
+               "still falling goes on to its next contact (advised for [sequence] on a cratered surface)."));
 
   // ---- [sequence]: sequential impacts (cli/sequence/, docs/campaigns.md) ----
   add(Key("sequence.impacts", T::integer)
@@ -739,9 +744,9 @@ std::vector<KeySpec> build_schema() {
           .doc("Impact angle of each impact, one per impact; needs the impactor's speed form."));
   add(Key("sequence.cool_between_impacts", T::boolean)
           .def("true")
-          .doc("true: between impacts the heat of plastic work leaves the target (the impact's plastic work is taken "
-               "out of the specific internal energy and the temperature returns to the initial one), as conduction "
-               "does in the milliseconds between real impacts; false: the target stays adiabatic over the sequence."));
+          .doc("true: between impacts the heat leaves the target (the specific internal energy returns to its initial "
+               "0 and the temperature to the initial one; the stress stays), as conduction takes it away in the "
+               "milliseconds between real impacts; false: the target stays adiabatic over the sequence."));
   return s;
 }
 

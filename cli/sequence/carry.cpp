@@ -6,24 +6,19 @@
 namespace grit::cli {
 
 template <int D>
-Carried carry_over(sph::Particles<D>& p, const std::vector<bool>& attached,
-                   std::span<const double> plastic_work_at_launch, const CarryOptions& options) {
+Carried carry_over(sph::Particles<D>& p, const std::vector<bool>& attached, const CarryOptions& options) {
   const std::size_t n = p.size();
   if (attached.size() != n)
     throw std::invalid_argument("carry_over: " + std::to_string(attached.size()) + " flags for " + std::to_string(n) +
                                 " particles");
   if (options.cool) {
-    // The plastic work dissipated in this impact is heat in e (the energy equation integrates the
-    // whole stress power); conduction takes it away in the milliseconds before the next impact.
-    // What stays in e: the elastic energy of the residual stress and the compression work.
-    if (!p.plastic_work.empty()) {
-      if (plastic_work_at_launch.size() != n)
-        throw std::invalid_argument("carry_over: the plastic work at launch has " +
-                                    std::to_string(plastic_work_at_launch.size()) + " entries for " +
-                                    std::to_string(n) + " particles");
-      for (std::size_t i = 0; i < n; ++i)
-        p.specific_internal_energy[i] -= p.plastic_work[i] - plastic_work_at_launch[i];
-    }
+    // e is the integrated stress power: the heat of plastic work and of the artificial viscosity,
+    // plus elastic energy. Its only mechanical role is the Mie-Grueneisen term Gamma rho e, where
+    // the elastic part is of second order (Gamma K eta^2 / 2 and Gamma s:s / 4G: a few MPa at the
+    // flow stress of Al6061, against hundreds from the heat). Back to its initial 0 removes the
+    // heat that conduction takes away in the milliseconds before the next impact, and leaves the
+    // stress (s, rho) as it is.
+    for (double& e : p.specific_internal_energy) e = 0.0;
     for (double& t : p.temperature) t = options.initial_temperature;
   }
   Carried c;
@@ -37,9 +32,7 @@ Carried carry_over(sph::Particles<D>& p, const std::vector<bool>& attached,
   return c;
 }
 
-template Carried carry_over<2>(sph::Particles<2>&, const std::vector<bool>&, std::span<const double>,
-                               const CarryOptions&);
-template Carried carry_over<3>(sph::Particles<3>&, const std::vector<bool>&, std::span<const double>,
-                               const CarryOptions&);
+template Carried carry_over<2>(sph::Particles<2>&, const std::vector<bool>&, const CarryOptions&);
+template Carried carry_over<3>(sph::Particles<3>&, const std::vector<bool>&, const CarryOptions&);
 
 }  // namespace grit::cli

@@ -10,7 +10,7 @@
 #include <limits>
 #include <map>
 #include <memory>
-#include <numbers>
+#include <cstdio>
 
 #include "cli/output/checkpoint.hpp"
 #include "cli/output/recorder.hpp"
@@ -345,8 +345,7 @@ RunResult SequenceRun<D>::run() {
       last_ = impact_summary(erosion, crater, wall, end);
       SequenceRow row = measure(last_, erosion, end, wall);
       sph::Particles<D> carried = p;
-      const Carried c = carry_over<D>(carried, erosion.attached, launch_particles_.plastic_work,
-                                      {seq_.cool_between_impacts, sc_.target.initial_temperature});
+      const Carried c = carry_over<D>(carried, erosion.attached, {seq_.cool_between_impacts, sc_.target.initial_temperature});
       clock_.eroded_mass += c.removed_mass;
       clock_.eroded_particles += static_cast<std::int64_t>(c.removed);
       clock_.plastic_work += row.plastic_work;

@@ -162,3 +162,34 @@ TEST(GritRun, BodiesOnAFixedWallWriteTheirOutlineAndMotion) {
   EXPECT_NE(summary.find("\"target_bodies\""), std::string::npos);
   fs::remove_all(o.out);
 }
+
+// end.moving_away: the small impact's square (theta = 20 deg) leaves its first contact still
+// falling, its rotation having lifted the corner; plain after_contact ends the run there, with
+// v_y < 0. With moving_away the end needs v_y > 0 of the impactor, so the run goes on to the second
+// contact and ends only once the square moves up.
+TEST(GritRun, MovingAwayWaitsUntilTheImpactorLeavesTheTarget) {
+  RunOptions o;
+  o.scene = GRIT_TEST_SCENE;
+  o.out = fresh_dir("moving-away");
+  o.overrides = {"end={after_contact=0.2e-6, max_time=20e-6}"};
+  const grit::cli::RunResult first = grit::cli::run_scene_result(o, true);
+  ASSERT_EQ(first.exit_code, 0);
+  EXPECT_EQ(first.summary.end_reason, "end.after_contact");
+  EXPECT_LT(first.summary.impactors.at(0).rebound_velocity.y(), 0.0);
+  o.overrides = {"end={after_contact=0.2e-6, max_time=20e-6, moving_away=true}"};
+  const grit::cli::RunResult away = grit::cli::run_scene_result(o, true);
+  ASSERT_EQ(away.exit_code, 0);
+  EXPECT_EQ(away.summary.end_reason, "end.after_contact");
+  EXPECT_GT(away.summary.impactors.at(0).rebound_velocity.y(), 0.0);
+  EXPECT_GT(away.summary.simulated_time, first.summary.simulated_time);
+  // Only with after_contact.
+  o.overrides = {"end.moving_away=true"};
+  try {
+    grit::cli::run_scene_result(o, true);
+    ADD_FAILURE() << "end.moving_away with end.time was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("key 'end.moving_away' is used only with end.after_contact"), std::string::npos)
+        << e.what();
+  }
+  fs::remove_all(o.out);
+}

@@ -340,20 +340,22 @@ TEST(SequenceCarry, RemovesTheDetachedCoolsAndPutsTheTargetAtRest) {
   p.plastic_work.assign(n, 0.0);
   p.temperature.assign(n, 293.0);
   p.damage.assign(n, 0.0);
-  std::vector<double> work_at_launch(n);
+  p.deviatoric_stress.assign(n, sph::Mat<2>::Zero());
   for (std::size_t i = 0; i < n; ++i) {
     const double f = static_cast<double>(i);
     p.velocity[i] = sph::Vec<2>(1.0 + f, -2.0);
+    p.acceleration[i] = sph::Vec<2>(3.0, f);
+    p.density[i] = 2700.0 + f;
     p.plastic_strain[i] = 0.1 * f;
-    work_at_launch[i] = 100.0 * f;
-    p.plastic_work[i] = 100.0 * f + 40.0 * f;  // 40 i J/kg dissipated in this impact
+    p.plastic_work[i] = 140.0 * f;
     p.specific_internal_energy[i] = 1000.0 + 40.0 * f;
     p.temperature[i] = 300.0 + f;
     p.damage[i] = i == 5 ? 1.0 : 0.05 * f;
+    p.deviatoric_stress[i] = sph::Mat<2>::Constant(1e6 * f);
   }
   std::vector<bool> attached(n, true);
   attached[2] = attached[5] = false;
-  const Carried c = carry_over<2>(p, attached, work_at_launch, {true, 293.0});
+  const Carried c = carry_over<2>(p, attached, {true, 293.0});
   EXPECT_EQ(c.removed, 2u);
   EXPECT_EQ(c.removed_mass, 2 * m);
   ASSERT_EQ(p.size(), 6u);
@@ -361,22 +363,26 @@ TEST(SequenceCarry, RemovesTheDetachedCoolsAndPutsTheTargetAtRest) {
   for (std::size_t k = 0; k < 6; ++k) {
     const std::uint32_t i = kept[k];
     EXPECT_EQ(p.id[k], i);  // ids of the original lattice, in order
-    EXPECT_EQ(p.plastic_strain[k], 0.1 * i);  // carried
+    // Carried: the deformation, the stress, the damage, the record of the work.
+    EXPECT_EQ(p.density[k], 2700.0 + i);
+    EXPECT_EQ(p.plastic_strain[k], 0.1 * i);
     EXPECT_EQ(p.damage[k], 0.05 * i);
-    EXPECT_EQ(p.plastic_work[k], 140.0 * i);  // the record of the work stays
-    EXPECT_EQ(p.specific_internal_energy[k], 1000.0);  // the impact's 40 i J/kg of heat left
+    EXPECT_EQ(p.plastic_work[k], 140.0 * i);
+    EXPECT_EQ(p.deviatoric_stress[k], sph::Mat<2>::Constant(1e6 * i));
+    // Cooled and at rest.
+    EXPECT_EQ(p.specific_internal_energy[k], 0.0);
     EXPECT_EQ(p.temperature[k], 293.0);
     EXPECT_EQ(p.velocity[k], sph::Vec<2>::Zero());
+    EXPECT_EQ(p.acceleration[k], sph::Vec<2>::Zero());
   }
   // Adiabatic: nothing but the removal and the rest.
   sph::Particles<2> q = sph::lattice_block<2>(sph::Vec<2>(0, 0), sph::Vec<2>(2e-4, 1e-4), 1e-4, 2700.0);
-  q.plastic_work = {5.0, 7.0};
   q.specific_internal_energy = {50.0, 70.0};
   q.temperature = {400.0, 500.0};
-  carry_over<2>(q, {true, true}, std::vector<double>{1.0, 2.0}, {false, 293.0});
+  carry_over<2>(q, {true, true}, {false, 293.0});
   EXPECT_EQ(q.specific_internal_energy[1], 70.0);
   EXPECT_EQ(q.temperature[1], 500.0);
-  EXPECT_THROW(carry_over<2>(q, {true}, {}, {false, 293.0}), std::invalid_argument);
+  EXPECT_THROW(carry_over<2>(q, {true}, {false, 293.0}), std::invalid_argument);
 }
 
 }  // namespace
