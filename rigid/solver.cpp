@@ -14,6 +14,9 @@ namespace {
 const char* motion_name(Motion motion) { return motion == Motion::planar ? "planar" : "spatial"; }
 
 constexpr char kStateMagic[8] = {'g', 'r', 'i', 't', 'R', 'B', 'S', '1'};
+// Marks the tail (marker, restitution, friction, wall count) of a state saved with collisions on:
+// -1.75e301, a value no position, velocity or quaternion word takes.
+constexpr double kCollisionMarker = -0x1.c011de5p+1000;
 
 class ByteWriter {
  public:
@@ -111,6 +114,17 @@ Solver::Solver(std::string_view backend, const SolverOptions& options) : backend
   if (options_.motion == Motion::planar && options_.gravity.z() != 0.0) {
     throw std::invalid_argument("rigid solver: planar motion needs gravity in the x-y plane (z = 0)");
   }
+  const CollisionOptions& c = options_.collisions;
+  if (!(c.restitution >= 0.0 && c.restitution <= 1.0)) {
+    throw std::invalid_argument("rigid solver: restitution must lie in [0, 1], got " + std::to_string(c.restitution));
+  }
+  if (!(c.friction >= 0.0) || !std::isfinite(c.friction)) {
+    throw std::invalid_argument("rigid solver: friction must be finite and >= 0, got " + std::to_string(c.friction));
+  }
+}
+
+void Solver::create_wall(const ConvexPolyhedron&, const Eigen::Vector3d&, const Eigen::Quaterniond&) {
+  throw std::logic_error("rigid solver (" + backend_ + "): this backend has no collision geometry");
 }
 
 void Solver::check_body(BodyId body) const {
@@ -124,7 +138,7 @@ void Solver::check_vector(const Eigen::Vector3d& value, const char* what) const 
   if (!value.allFinite()) throw std::invalid_argument(std::string("rigid solver: ") + what + " must be finite");
 }
 
-BodyId Solver::add_body(const Shape& shape, double density) {
+void Solver::check_shape(const Shape& shape) const {
   if (shape.dimension() == 2 && motion() != Motion::planar) {
     throw std::invalid_argument("rigid solver: " + shape.source() +
                                 " is a polygon (plane strain, per metre of thickness); it needs planar motion");
@@ -132,10 +146,27 @@ BodyId Solver::add_body(const Shape& shape, double density) {
   if (shape.dimension() == 3 && motion() != Motion::spatial) {
     throw std::invalid_argument("rigid solver: " + shape.source() + " is a 3D mesh; it needs spatial motion");
   }
-  return add_body(shape.mass_properties(density));
 }
 
-BodyId Solver::add_body(const MassProperties& properties) {
+BodyId Solver::add_body(const Shape& shape, double density) {
+  check_shape(shape);
+  return add_body(shape.mass_properties(density), collisions().enabled ? &shape : nullptr);
+}
+
+BodyId Solver::add_body(const MassProperties& properties) { return add_body(properties, nullptr); }
+
+std::size_t Solver::add_wall(const Shape& shape, const Pose& pose) {
+  if (!collisions().enabled) {
+    throw std::logic_error("rigid solver (" + backend_ + "): a wall is collision geometry; it needs collisions on");
+  }
+  check_shape(shape);
+  check_vector(pose.position, "position");
+  const Eigen::Quaterniond q = checked_orientation(pose);
+  create_wall(collision_solid(shape), pose.position, q);
+  return wall_count_++;
+}
+
+BodyId Solver::add_body(const MassProperties& properties, const Shape* shape) {
   const Eigen::Matrix3d& inertia = properties.inertia;
   if (!(properties.mass > 0.0) || !std::isfinite(properties.mass)) {
     throw std::invalid_argument("rigid solver: mass must be positive and finite, got " + std::to_string(properties.mass));
@@ -160,7 +191,13 @@ BodyId Solver::add_body(const MassProperties& properties) {
   if (!(axes.moments.minCoeff() > 0.0)) throw std::invalid_argument("rigid solver: principal moments must be positive");
 
   const BodyId body = properties_.size();
-  create_body(properties.mass, axes.moments);
+  if (shape) {
+    // The solid in the principal frame the backend integrates: x_principal = q_P^-1 x_body.
+    const ConvexPolyhedron solid = collision_solid(*shape).rotated(axes.rotation.conjugate());
+    create_body(properties.mass, axes.moments, &solid);
+  } else {
+    create_body(properties.mass, axes.moments, nullptr);
+  }
   properties_.push_back(properties);
   body_to_principal_.push_back(axes.rotation);
   force_.push_back(Eigen::Vector3d::Zero());
@@ -176,9 +213,7 @@ const MassProperties& Solver::mass_properties(BodyId body) const {
   return properties_[body];
 }
 
-void Solver::set_pose(BodyId body, const Pose& pose) {
-  check_body(body);
-  check_vector(pose.position, "position");
+Eigen::Quaterniond Solver::checked_orientation(const Pose& pose) const {
   Eigen::Quaterniond q = pose.orientation;
   const double norm = q.norm();
   if (!std::isfinite(norm) || !(norm > 0.0)) throw std::invalid_argument("rigid solver: orientation must be a finite, non-zero quaternion");
@@ -190,7 +225,13 @@ void Solver::set_pose(BodyId body, const Pose& pose) {
     }
     q = Eigen::Quaterniond(q.w(), 0.0, 0.0, q.z()).normalized();
   }
-  write_pose(body, pose.position, q * body_to_principal_[body]);
+  return q;
+}
+
+void Solver::set_pose(BodyId body, const Pose& pose) {
+  check_body(body);
+  check_vector(pose.position, "position");
+  write_pose(body, pose.position, checked_orientation(pose) * body_to_principal_[body]);
 }
 
 Pose Solver::pose(BodyId body) const {
@@ -265,6 +306,11 @@ SolverState Solver::save() const {
   state.motion_ = motion();
   state.time_ = time_;
   save_words(state.words_);
+  if (collisions().enabled) {
+    // The setup's collision part, checked on restore: contacts themselves carry no state (docs/rigid.md).
+    const CollisionOptions& c = collisions();
+    state.words_.insert(state.words_.end(), {kCollisionMarker, c.restitution, c.friction, double(wall_count_)});
+  }
   state.bodies_ = properties_;
   state.force_ = force_;
   state.torque_ = torque_;
@@ -284,7 +330,17 @@ void Solver::restore(const SolverState& state) {
                                   std::to_string(i) + " has other mass properties");
     }
   }
-  restore_words(state.words_);
+  std::span<const double> words = state.words_;
+  const CollisionOptions& c = collisions();
+  const bool has_tail = words.size() >= 4 && words[words.size() - 4] == kCollisionMarker;
+  if (c.enabled != has_tail ||
+      (has_tail && (words[words.size() - 3] != c.restitution || words[words.size() - 2] != c.friction ||
+                    words[words.size() - 1] != double(wall_count_)))) {
+    throw std::invalid_argument("rigid solver (" + backend_ + "): cannot restore a state saved with other collision "
+                                "settings (on/off, restitution, friction or walls)");
+  }
+  if (has_tail) words = words.first(words.size() - 4);
+  restore_words(words);
   time_ = state.time_;
   force_ = state.force_;
   torque_ = state.torque_;

@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "rigid/convex_hull.hpp"
 #include "rigid/mass_properties.hpp"
 #include "rigid/shape.hpp"
 
@@ -20,9 +21,22 @@ enum class Motion {
   spatial,  // all 6 degrees of freedom
 };
 
+// Body-body collisions by the engine's own collision detection and response (docs/rigid.md,
+// section 11). Off: bodies pass through each other (the coupling layer's contact is separate).
+struct CollisionOptions {
+  bool enabled = false;
+  double restitution = 0.5;  // Newton's e in [0, 1]: normal relative velocity after = -e before
+  double friction = 0.3;     // Coulomb's mu >= 0: tangential impulse <= mu normal impulse
+};
+
 struct SolverOptions {
+  SolverOptions() = default;
+  SolverOptions(Motion m, const Eigen::Vector3d& g = Eigen::Vector3d::Zero(), const CollisionOptions& c = {})
+      : motion(m), gravity(g), collisions(c) {}
+
   Motion motion = Motion::spatial;
   Eigen::Vector3d gravity = Eigen::Vector3d::Zero();  // m/s^2; off unless asked; z = 0 for planar motion
+  CollisionOptions collisions;
 };
 
 // A body's index in its solver, in creation order: 0, 1, 2, ...
@@ -72,13 +86,24 @@ class Solver {
   std::string_view backend() const noexcept { return backend_; }
   Motion motion() const noexcept { return options_.motion; }
   const Eigen::Vector3d& gravity() const noexcept { return options_.gravity; }
+  const CollisionOptions& collisions() const noexcept { return options_.collisions; }
 
   // A new body at rest, centre of mass at the origin, identity orientation.
   // A polygon needs planar motion, a mesh spatial motion; density in kg/m^3.
+  // With collisions on, it collides as the convex hull of its shape (collision_solid).
   BodyId add_body(const Shape& shape, double density);
   // mass > 0; inertia symmetric positive definite, about the centre of mass in
-  // body axes (planar motion: its xz and yz products must vanish).
+  // body axes (planar motion: its xz and yz products must vanish). No geometry:
+  // it collides with nothing.
   BodyId add_body(const MassProperties& properties);
+
+  // A static collision solid (a rigid wall, infinite mass) at a fixed pose of the shape's body
+  // frame: bodies bounce off it. Needs collisions on (std::logic_error otherwise); it has no
+  // state, no BodyId, and a restore needs the same walls.
+  std::size_t add_wall(const Shape& shape, const Pose& pose);
+  std::size_t wall_count() const noexcept { return wall_count_; }
+  // Contact points the engine's contact solver was given in the last step (0 without collisions).
+  std::size_t contact_count() const noexcept { return last_step_contacts(); }
   std::size_t body_count() const noexcept { return properties_.size(); }
   const MassProperties& mass_properties(BodyId body) const;
 
@@ -116,7 +141,13 @@ class Solver {
     Eigen::Vector3d linear_velocity;   // m/s
     Eigen::Vector3d angular_velocity;  // rad/s, world frame
   };
-  virtual void create_body(double mass, const Eigen::Vector3d& principal_moments) = 0;
+  // geometry: the collision solid in the principal frame, or nullptr (collisions off, or a body
+  // made from mass properties).
+  virtual void create_body(double mass, const Eigen::Vector3d& principal_moments, const ConvexPolyhedron* geometry) = 0;
+  // Only called with collisions on: a static solid, vertices in its own frame, at that pose.
+  virtual void create_wall(const ConvexPolyhedron& geometry, const Eigen::Vector3d& position,
+                           const Eigen::Quaterniond& orientation);
+  virtual std::size_t last_step_contacts() const { return 0; }
   virtual BodyMotion read_motion(BodyId body) const = 0;
   virtual void write_pose(BodyId body, const Eigen::Vector3d& position, const Eigen::Quaterniond& orientation) = 0;
   virtual void write_linear_velocity(BodyId body, const Eigen::Vector3d& velocity) = 0;
@@ -127,8 +158,11 @@ class Solver {
   virtual void restore_words(std::span<const double> words) = 0;
 
  private:
+  BodyId add_body(const MassProperties& properties, const Shape* shape);
   void check_body(BodyId body) const;
   void check_vector(const Eigen::Vector3d& value, const char* what) const;
+  void check_shape(const Shape& shape) const;
+  Eigen::Quaterniond checked_orientation(const Pose& pose) const;
 
   std::string backend_;
   SolverOptions options_;
@@ -137,6 +171,7 @@ class Solver {
   std::vector<Eigen::Quaterniond> body_to_principal_;
   std::vector<Eigen::Vector3d> force_;
   std::vector<Eigen::Vector3d> torque_;
+  std::size_t wall_count_ = 0;
 };
 
 }  // namespace grit::rigid

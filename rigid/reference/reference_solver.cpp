@@ -16,7 +16,13 @@ namespace {
 // rotation in between carries the gyroscopic term (free_rotation.hpp).
 class ReferenceSolver final : public Solver {
  public:
-  explicit ReferenceSolver(const SolverOptions& options) : Solver("reference", options) {}
+  explicit ReferenceSolver(const SolverOptions& options) : Solver("reference", options) {
+    if (options.collisions.enabled) {
+      throw std::invalid_argument(
+          "reference solver: it has no collision detection, so bodies cannot collide with each other; use the "
+          "bullet or ode backend for collisions, or switch them off");
+    }
+  }
 
  private:
   struct Body {
@@ -30,7 +36,7 @@ class ReferenceSolver final : public Solver {
   };
   static constexpr std::size_t kWordsPerBody = 13;
 
-  void create_body(double mass, const Eigen::Vector3d& principal_moments) override {
+  void create_body(double mass, const Eigen::Vector3d& principal_moments, const ConvexPolyhedron*) override {
     Body body;
     body.inverse_mass = 1.0 / mass;
     body.moments = principal_moments;

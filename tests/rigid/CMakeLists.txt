@@ -3,6 +3,7 @@ grit_test(grit_rigid_tests
   SOURCES
     backend_agreement_test.cpp
     body_kinematics_test.cpp
+    collision_test.cpp
     constant_load_test.cpp
     free_flight_test.cpp
     mesh_mass_properties_test.cpp
