@@ -18,6 +18,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <memory>
 #include <numbers>
 #include <string>
@@ -371,6 +372,180 @@ TEST(CollisionAgreement, BulletAndOdeAgreeOnAnOffsetSlidingFaceContact) {
   const double w_tol = mu * j * kSpeed * dt / inertia, v_tol = w_tol * kSide;
   for (std::size_t i = 0; i < runs[0].size(); ++i)
     EXPECT_NEAR(runs[0][i], runs[1][i], i % 3 == 2 ? w_tol : v_tol) << "component " << i;
+}
+
+// Every double of every body's pose and velocities, to compare bit for bit.
+std::vector<double> snapshot(const Solver& solver) {
+  std::vector<double> out;
+  for (BodyId b = 0; b < solver.body_count(); ++b) {
+    const Pose p = solver.pose(b);
+    out.insert(out.end(), p.position.data(), p.position.data() + 3);
+    out.insert(out.end(), p.orientation.coeffs().data(), p.orientation.coeffs().data() + 4);
+    const Eigen::Vector3d v = solver.linear_velocity(b), w = solver.angular_velocity(b);
+    out.insert(out.end(), v.data(), v.data() + 3);
+    out.insert(out.end(), w.data(), w.data() + 3);
+  }
+  out.push_back(solver.time());
+  return out;
+}
+
+bool bit_identical(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+// Three squares in a row on a floor, under gravity, inelastic (e = 0) with friction, so that once
+// they have met they stay in contact; the right pair meets first (Bullet's pair cache then holds
+// the pairs in the order they met, a fresh solver in the order its broadphase finds them).
+std::unique_ptr<Solver> cluster(const std::string& backend) {
+  SolverOptions o(Motion::planar, Eigen::Vector3d(0.0, -9.81, 0.0), {true, 0.0, 0.3});
+  auto s = make_solver(backend, o);
+  const std::vector<Eigen::Vector2d> floor = {{-30e-3, -2e-3}, {30e-3, -2e-3}, {30e-3, 0.0}, {-30e-3, 0.0}};
+  s->add_wall(Shape::polygon(floor, "floor"), {Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity()});
+  const Shape sq = square();
+  for (int k = 0; k < 3; ++k) s->add_body(sq, kSteelDensity);
+  const double h = 0.5 * kSide + 1e-6;
+  s->set_pose(0, {Eigen::Vector3d(-kSide - 40e-6, h, 0.0), planar_orientation(0.02)});
+  s->set_pose(1, {Eigen::Vector3d(0.0, h + 5e-6, 0.0), Eigen::Quaterniond::Identity()});
+  s->set_pose(2, {Eigen::Vector3d(kSide + 10e-6, h, 0.0), planar_orientation(-0.01)});
+  s->set_linear_velocity(0, {10.0, -1.0, 0.0});
+  s->set_linear_velocity(2, {-30.0, -2.0, 0.0});
+  s->set_angular_velocity(2, {0.0, 0.0, 50.0});
+  return s;
+}
+
+TEST_P(Collisions, RestoreInTheMiddleOfACollisionContinuesBitIdentically) {
+  auto s = cluster(GetParam());
+  int step = 0;
+  std::size_t most = 0;
+  while (step < 3000 && !(s->contact_count() > 0 && most >= 4)) {
+    s->step(kDt);
+    ++step;
+    most = std::max(most, s->contact_count());
+  }
+  ASSERT_GT(s->contact_count(), 0u) << "the save must fall inside a collision";
+  const SolverState saved = s->save();
+  auto run = [](Solver& solver) {
+    std::size_t contact_steps = 0;
+    for (int k = 0; k < 400; ++k) {
+      solver.step(kDt);
+      contact_steps += solver.contact_count() > 0;
+    }
+    EXPECT_GT(contact_steps, 100u);
+    return snapshot(solver);
+  };
+  const std::vector<double> first = run(*s);
+  s->restore(saved);
+  EXPECT_TRUE(bit_identical(run(*s), first)) << GetParam() << ": same solver";
+  auto twin = cluster(GetParam());
+  twin->restore(SolverState::from_bytes(saved.to_bytes()));
+  EXPECT_TRUE(bit_identical(run(*twin), first)) << GetParam() << ": a twin";
+}
+
+// Collision geometry changes nothing while bodies are apart: the same loads give the same bits
+// with collisions on and off (Bullet then scales mass and force by the same power of two as
+// inertia and torque, which is exact).
+TEST_P(Collisions, FreeFlightIsBitIdenticalWithCollisionsOn) {
+  for (const Motion motion : {Motion::planar, Motion::spatial}) {
+    std::vector<std::vector<double>> runs;
+    for (const bool on : {false, true}) {
+      SolverOptions o(motion, motion == Motion::planar ? Eigen::Vector3d(0, -9.81, 0) : Eigen::Vector3d(0, 0, -9.81));
+      o.collisions.enabled = on;
+      auto s = make_solver(GetParam(), o);
+      if (motion == Motion::planar) {
+        s->add_body(square(), kSteelDensity);
+        s->add_body(rhombus(3e-3), kSteelDensity);
+      } else {
+        s->add_body(testing::box_shape({1e-3, 2e-3, 3e-3}), kSteelDensity);
+        s->add_body(testing::box_shape({4e-3, 2e-3, 3e-3}), kSteelDensity);
+      }
+      s->set_pose(1, {Eigen::Vector3d(0.05, 0.0, 0.0), Eigen::Quaterniond::Identity()});
+      s->set_angular_velocity(0, motion == Motion::planar ? Eigen::Vector3d(0, 0, 2e3) : Eigen::Vector3d(1e3, 2e4, -3e3));
+      for (int k = 0; k < 300; ++k) {
+        s->apply_force(0, {1.0, -2.0, 0.0});
+        s->apply_torque(1, {0.0, 0.0, 1e-6 * k});
+        s->step(kDt);
+        EXPECT_EQ(s->contact_count(), 0u);
+      }
+      runs.push_back(snapshot(*s));
+    }
+    EXPECT_TRUE(bit_identical(runs[0], runs[1])) << GetParam();
+  }
+}
+
+// The collision margin does not grow the solids: two squares slide past each other 1e-4 of a
+// side (0.5 um) apart, far inside Bullet's default margin of 0.04 m, and never touch.
+TEST_P(Collisions, MarginLeavesSmallGapsOpen) {
+  auto s = make(GetParam(), Motion::planar, 1.0, 0.3);
+  const BodyId a = s->add_body(square(), kSteelDensity), b = s->add_body(square(), kSteelDensity);
+  s->set_pose(b, {Eigen::Vector3d(0.5 * kSide, kSide * (1.0 + 1e-4), 0.0), Eigen::Quaterniond::Identity()});
+  s->set_linear_velocity(a, Eigen::Vector3d(kSpeed, 0.0, 0.0));
+  s->set_linear_velocity(b, Eigen::Vector3d(-kSpeed, 0.0, 0.0));
+  for (int k = 0; k < 2000; ++k) {
+    s->step(kDt);
+    ASSERT_EQ(s->contact_count(), 0u) << GetParam() << " step " << k;
+  }
+  EXPECT_EQ(s->linear_velocity(a), Eigen::Vector3d(kSpeed, 0.0, 0.0));
+  EXPECT_EQ(s->angular_velocity(b), Eigen::Vector3d::Zero());
+}
+
+// A body made from mass properties has no geometry and collides with nothing.
+TEST_P(Collisions, BodiesWithoutAShapePassThrough) {
+  auto s = make(GetParam(), Motion::planar, 0.5, 0.3);
+  const Shape sq = square();
+  const BodyId a = s->add_body(sq, kSteelDensity), b = s->add_body(sq.mass_properties(kSteelDensity));
+  s->set_pose(b, {Eigen::Vector3d(2.0 * kSide, 0.0, 0.0), Eigen::Quaterniond::Identity()});
+  s->set_linear_velocity(b, Eigen::Vector3d(-kSpeed, 0.0, 0.0));
+  for (int k = 0; k < 2000; ++k) s->step(1e-6);  // 20 mm
+  EXPECT_EQ(s->linear_velocity(a), Eigen::Vector3d::Zero());
+  EXPECT_LT(s->pose(b).position.x(), -kSide);  // through and out the other side
+}
+
+TEST(CollisionSetup, TheReferenceBackendRefusesCollisions) {
+  SolverOptions o(Motion::planar);
+  o.collisions.enabled = true;
+  try {
+    make_solver("reference", o);
+    FAIL() << "accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("no collision detection"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("bullet or ode"), std::string::npos) << e.what();
+  }
+  o.collisions.enabled = false;
+  EXPECT_NO_THROW(make_solver("reference", o));
+}
+
+TEST(CollisionSetup, SettingsAreChecked) {
+  for (const std::string backend : {"bullet", "ode"}) {
+    EXPECT_THROW(make(backend, Motion::planar, 1.5, 0.0), std::invalid_argument);
+    EXPECT_THROW(make(backend, Motion::planar, -0.1, 0.0), std::invalid_argument);
+    EXPECT_THROW(make(backend, Motion::planar, 0.5, -1.0), std::invalid_argument);
+    EXPECT_THROW(make(backend, Motion::planar, 0.5, std::nan("")), std::invalid_argument);
+    auto off = make_solver(backend, SolverOptions(Motion::planar));
+    EXPECT_THROW(off->add_wall(square(), Pose{}), std::logic_error) << backend << ": a wall without collisions";
+    auto on = make(backend, Motion::planar, 0.5, 0.3);
+    EXPECT_THROW(on->add_wall(testing::box_shape(Eigen::Vector3d::Constant(1e-3)), Pose{}), std::invalid_argument);
+  }
+}
+
+// A state carries the collision setup it was saved with; another one is refused.
+TEST(CollisionSetup, RestoreNeedsTheSameCollisionSetup) {
+  for (const std::string backend : {"bullet", "ode"}) {
+    auto build = [&](bool on, double e, double mu, int walls) {
+      SolverOptions o(Motion::planar);
+      o.collisions = {on, e, mu};
+      auto s = make_solver(backend, o);
+      s->add_body(square(), kSteelDensity);
+      for (int w = 0; w < walls; ++w) s->add_wall(square(), {Eigen::Vector3d(0.1 * (w + 1), 0, 0), Eigen::Quaterniond::Identity()});
+      return s;
+    };
+    const SolverState saved = build(true, 0.5, 0.3, 1)->save();
+    EXPECT_NO_THROW(build(true, 0.5, 0.3, 1)->restore(saved));
+    EXPECT_THROW(build(true, 0.4, 0.3, 1)->restore(saved), std::invalid_argument) << backend;
+    EXPECT_THROW(build(true, 0.5, 0.2, 1)->restore(saved), std::invalid_argument) << backend;
+    EXPECT_THROW(build(true, 0.5, 0.3, 2)->restore(saved), std::invalid_argument) << backend;
+    EXPECT_THROW(build(false, 0.5, 0.3, 0)->restore(saved), std::invalid_argument) << backend;
+    EXPECT_THROW(build(true, 0.5, 0.3, 1)->restore(build(false, 0.5, 0.3, 0)->save()), std::invalid_argument);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, Collisions, ::testing::ValuesIn(colliding_backends()), Name());

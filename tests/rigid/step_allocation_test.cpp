@@ -78,5 +78,43 @@ TEST_P(StepAllocation, NoAllocationAfterTheFirstSteps) {
 
 GRIT_FOR_EACH_BACKEND(StepAllocation);
 
+// With collisions on: free flight allocates nothing, and neither does a contact that persists
+// (two squares pressed together by a steady force, e = 0) once its first steps have sized the
+// engines' contact pools.
+class CollisionStepAllocation : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(CollisionStepAllocation, NoAllocationInFreeFlightOrAPersistingContact) {
+  btAlignedAllocSetCustom(counted_bullet_alloc, plain_bullet_free);
+  dSetAllocHandler(counted_ode_alloc);
+  for (const bool touching : {false, true}) {
+    SolverOptions options(Motion::planar);
+    options.collisions = {true, 0.0, 0.3};
+    auto solver = make_solver(GetParam(), options);
+    const Shape square = Shape::polygon(testing::square_vertices(1e-3));
+    solver->add_body(square, testing::kSteelDensity);
+    solver->add_body(square, testing::kSteelDensity);
+    solver->set_pose(1, {Eigen::Vector3d(touching ? 1.0e-3 : 5e-3, 0.0, 0.0), Eigen::Quaterniond::Identity()});
+    auto drive = [&](int steps) {
+      for (int i = 0; i < steps; ++i) {
+        solver->apply_force(0, {1.0, 0.2, 0.0});
+        solver->apply_force(1, {-1.0, 0.0, 0.0});
+        solver->step(1e-8);
+      }
+    };
+    drive(10);
+    const long before = g_allocations.load();
+    drive(100);
+    if (touching) {
+      EXPECT_GT(solver->contact_count(), 0u) << GetParam();
+    }
+    EXPECT_EQ(g_allocations.load() - before, 0) << GetParam() << (touching ? ": in contact" : ": free flight");
+  }
+  btAlignedAllocSetCustom(nullptr, nullptr);
+  dSetAllocHandler(nullptr);
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, CollisionStepAllocation, ::testing::Values("bullet", "ode"),
+                         ::grit::rigid::testing::BackendName());
+
 }  // namespace
 }  // namespace grit::rigid
