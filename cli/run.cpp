@@ -102,6 +102,7 @@ void write_sample(output::Recorder& rec, const coupling::World<D>& world) {
   rec.append_series("energy/damping_loss", e.damping_loss, J);
   rec.append_series("energy/friction_loss", e.friction_loss, J);
   rec.append_series("energy/gravity_work", e.gravity_work, J);
+  rec.append_series("energy/collision_loss", e.collision_loss, J);
   rec.append_series("energy/balance_error", e.balance_error(), J);
   rec.append_series("contact/pairs", static_cast<double>(world.contact().pairs().size()), "1");
   rec.append_series("contact/deepest_penetration", world.contact().deepest_penetration(), "m");

@@ -163,6 +163,7 @@ void write_summary(const std::filesystem::path& path, const Summary& s) {
   j.member("plastic_work", e.plastic_work).member("contact_work", e.contact_work);
   j.member("contact_spring", e.contact_spring).member("damping_loss", e.damping_loss);
   j.member("friction_loss", e.friction_loss).member("gravity_work", e.gravity_work);
+  j.member("collision_loss", e.collision_loss);
   j.member("balance_error", e.balance_error()).member("contact_error", e.contact_error());
   j.end_object();
   j.key("time_per_stage_s").begin_object();
@@ -263,6 +264,7 @@ Summary parse_summary(std::string_view json, const std::string& origin) {
     b.damping_loss = e.at("damping_loss").number_or_nan();
     b.friction_loss = e.at("friction_loss").number_or_nan();
     b.gravity_work = e.at("gravity_work").number_or_nan();
+    if (const auto* loss = e.find("collision_loss")) b.collision_loss = loss->number_or_nan();  // absent before collisions
     const output::JsonValue& stages = j.at("time_per_stage_s");
     for (std::size_t k = 0; k < stages.keys().size(); ++k)
       s.stage_seconds.emplace_back(stages.keys()[k], stages.items()[k].number_or_nan());

@@ -132,7 +132,9 @@ std::optional<StabilityViolation> StabilityMonitor<D>::check(const World<D>& wor
     // current energy: growth would then enlarge its own yardstick.)
     const double scale = e.initial_total + std::max(0.0, e.gravity_work);
     if (scale > 0.0) {
-      const double created = e.mechanical() + e.contact_spring - e.initial_total - e.gravity_work;
+      // What the rigid collisions dissipated counts as spent: otherwise it could hide energy created
+      // elsewhere (and energy they created shows as a negative loss, and grows this).
+      const double created = e.mechanical() + e.contact_spring + e.collision_loss - e.initial_total - e.gravity_work;
       const double growth = created / scale;
       extremes_.max_energy_growth = std::max(extremes_.max_energy_growth, growth);
       if (growth > limits_.max_energy_growth) {

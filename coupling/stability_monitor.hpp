@@ -7,9 +7,9 @@
 //                    (half the bulk's neighbours or more) within [min, max]: a metal under impact
 //                    pressures of a few GPa compresses by a few per cent, so leaving [0.5, 2] means
 //                    particles have interpenetrated or torn apart without the damage model;
-//   energy growth    total energy (kinetic, internal, stored in contact springs) may not rise above
-//                    its initial value plus the work of gravity by more than a fraction of that
-//                    sum: every other term only dissipates;
+//   energy growth    total energy (kinetic, internal, stored in contact springs, plus what rigid
+//                    collisions dissipated) may not rise above its initial value plus the work of
+//                    gravity by more than a fraction of that sum: every other term only dissipates;
 //   time step        dt at least a fraction of the first step's: a collapsing dt is the symptom of
 //                    an accelerating instability long before it overflows;
 //   penetration      no particle deeper inside an impactor than a fraction of dx.

@@ -13,9 +13,10 @@ namespace grit::coupling {
 
 namespace {
 
-rigid::SolverOptions solver_options(int dimension, const sph::Effects& effects) {
+rigid::SolverOptions solver_options(int dimension, const sph::Effects& effects, const rigid::CollisionOptions& collisions) {
   rigid::SolverOptions o;
   o.motion = dimension == 2 ? rigid::Motion::planar : rigid::Motion::spatial;
+  o.collisions = collisions;
   if (effects.gravity) {
     o.gravity = *effects.gravity;
     if (dimension == 2) o.gravity.z() = 0.0;
@@ -38,7 +39,7 @@ World<D>::World(sph::TargetModel target_model, sph::Particles<D> particles, std:
                 std::vector<ImpactorSetup> impactors, CouplingOptions options)
     : target_(std::move(target_model), std::move(particles)),
       options_(options),
-      solver_(rigid::make_solver(rigid_backend, solver_options(D, target_.model().effects))),
+      solver_(rigid::make_solver(rigid_backend, solver_options(D, target_.model().effects, options.collisions))),
       impactors_(std::move(impactors)),
       contact_(options.contact, target_.model().material.elastic.density,
                target_.model().material.elastic.p_wave_speed(), target_.model().numerics.particle_spacing,
@@ -54,6 +55,7 @@ World<D>::World(sph::TargetModel target_model, sph::Particles<D> particles, std:
     if (imp.fixed) {
       if (!imp.velocity.isZero(0.0) || !imp.angular_velocity.isZero(0.0))
         throw std::invalid_argument("impactor '" + imp.name + "': a fixed impactor cannot move");
+      if (options_.collisions.enabled) solver_->add_wall(imp.shape, imp.pose);
       bodies_.push_back(no_body);
       continue;
     }
@@ -149,11 +151,14 @@ double World<D>::step() {
     last_dt_ = dt;
   }
 
+  double kinetic_before = 0.0;
   for (std::size_t k = 0; k < impactors_.size(); ++k) {
     v0_[k] = linear_velocity(k);
     w0_[k] = angular_velocity(k);
+    if (!impactors_[k].fixed) kinetic_before += rigid::kinetic_energy(rs, bodies_[k]);
   }
   const double rigid_dt = exchange_dt / options_.rigid_substeps;
+  bool collided = false;
   for (int r = 0; r < options_.rigid_substeps; ++r) {
     for (std::size_t k = 0; k < impactors_.size(); ++k) {
       if (impactors_[k].fixed) continue;
@@ -161,21 +166,32 @@ double World<D>::step() {
       rs.apply_torque(bodies_[k], angular_impulse_[k] / exchange_dt);
     }
     rs.step(rigid_dt);
+    collided = collided || rs.contact_count() > 0;
   }
+  double load_work = 0.0, kinetic_after = 0.0;
   for (std::size_t k = 0; k < impactors_.size(); ++k) {
     if (impactors_[k].fixed) continue;  // it does no work
     const Eigen::Vector3d v_mean = 0.5 * (v0_[k] + rs.linear_velocity(bodies_[k]));
     const Eigen::Vector3d w_mean = 0.5 * (w0_[k] + rs.angular_velocity(bodies_[k]));
-    budget_.contact_work += impulse_[k].dot(v_mean) + angular_impulse_[k].dot(w_mean);
-    budget_.gravity_work += exchange_dt * rs.mass_properties(bodies_[k]).mass * rs.gravity().dot(v_mean);
+    const double contact = impulse_[k].dot(v_mean) + angular_impulse_[k].dot(w_mean);
+    const double gravity = exchange_dt * rs.mass_properties(bodies_[k]).mass * rs.gravity().dot(v_mean);
+    budget_.contact_work += contact;
+    budget_.gravity_work += gravity;
+    load_work += contact + gravity;
+    kinetic_after += rigid::kinetic_energy(rs, bodies_[k]);
   }
+  // Without a rigid contact the loads' work is the impactors' kinetic energy change exactly (up to
+  // rounding; and, in 3D, the rotational integrator's error, which is left to balance_error: only
+  // exchanges with a contact are charged). With one, the difference is the collisions' doing.
+  if (collided) budget_.collision_loss += kinetic_before + load_work - kinetic_after;
   time_ += exchange_dt;
   ++steps_;
   return exchange_dt;
 }
 
 namespace {
-constexpr std::uint64_t state_magic = 0x3144574954495247ull;  // "GRITWD1" little-endian, version 1
+constexpr std::uint64_t state_magic = 0x3244574954495247ull;  // "GRITWD2" little-endian, version 2
+constexpr std::uint64_t state_magic_v1 = 0x3144574954495247ull;  // before EnergyBudget::collision_loss
 }
 
 template <int D>
@@ -196,7 +212,11 @@ std::vector<std::uint8_t> World<D>::save_state() const {
 template <int D>
 void World<D>::restore_state(std::span<const std::uint8_t> bytes) {
   sph::ByteReader in(bytes);
-  if (in.value<std::uint64_t>() != state_magic) throw std::runtime_error("checkpoint: not a grit world state");
+  const auto magic = in.value<std::uint64_t>();
+  if (magic == state_magic_v1)
+    throw std::runtime_error("checkpoint: a world state of an older grit (version 1, before rigid collisions): "
+                             "rerun from the start");
+  if (magic != state_magic) throw std::runtime_error("checkpoint: not a grit world state");
   if (in.value<std::uint32_t>() != D) throw std::runtime_error("checkpoint: saved from a world of another dimension");
   target_.restore_state(in);
   std::vector<std::uint8_t> rigid_bytes;

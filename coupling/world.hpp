@@ -11,9 +11,15 @@
 //   each body gets the substeps' mean force and moment, and the rigid solver steps the summed dt
 //   (in `rigid_substeps` equal steps); the next step reads poses and velocities back.
 //
-// A fixed impactor (a rigid wall: infinite mass) is not given to the rigid solver at all: it keeps
-// its pose with zero velocity, its contact still pushes particles, and the load it takes is
-// reported but moves nothing. It does no work, so the budget needs no term for it.
+// A fixed impactor (a rigid wall: infinite mass) is not a body of the rigid solver: it keeps its
+// pose with zero velocity, its contact still pushes particles, and the load it takes is reported
+// but moves nothing. It does no work, so the budget needs no term for it. With rigid collisions on
+// (CouplingOptions::collisions) it is also a static solid of the rigid solver, which the moving
+// impactors bounce off.
+//
+// Rigid collisions (impactor on impactor, impactor on wall) are the rigid engine's own: detected
+// and resolved inside its step (docs/rigid.md section 11), while each impactor still meets the
+// target through the penalty contact. Their energy is the budget's collision_loss.
 //
 // With one substep this is the symplectic-Euler exchange both halves already use: force at x^n,
 // velocity to n+1/2, position to n+1, so the impulse the particles get is exactly the impulse
@@ -46,10 +52,12 @@ struct CouplingOptions {
   int rigid_substeps = 1;  // rigid steps per exchange
   // The impactor's surface may move at most this fraction of the contact distance per step.
   double surface_motion_factor = 0.25;
+  // Impactor-impactor and impactor-wall collisions by the rigid engine (off: they pass through).
+  rigid::CollisionOptions collisions;
 };
 
-// Energies in J (J/m in 2D). contact_work, damping_loss, friction_loss and gravity_work are
-// accumulated since the start; the rest are current values.
+// Energies in J (J/m in 2D). contact_work, damping_loss, friction_loss, gravity_work and
+// collision_loss are accumulated since the start; the rest are current values.
 struct EnergyBudget {
   double impactor_translational = 0.0, impactor_rotational = 0.0;
   double target_kinetic = 0.0, target_internal = 0.0, plastic_work = 0.0;
@@ -57,11 +65,16 @@ struct EnergyBudget {
   double contact_spring = 0.0;  // elastic energy now stored in the penalty springs
   double damping_loss = 0.0, friction_loss = 0.0;
   double gravity_work = 0.0;
+  // Kinetic energy the rigid engine's collisions took from the impactors: over every exchange in
+  // which its contact solver acted, the impactors' kinetic energy before, plus the work of the
+  // coupling loads and gravity on them, minus their kinetic energy after. 0 with restitution 1
+  // and no friction (to rounding); < 0 would mean the collisions created energy.
+  double collision_loss = 0.0;
   double initial_total = 0.0;
 
   double mechanical() const { return impactor_translational + impactor_rotational + target_kinetic + target_internal; }
   // Zero up to the rigid integrators' rotational error: everything else is exact bookkeeping.
-  double balance_error() const { return mechanical() - initial_total - contact_work - gravity_work; }
+  double balance_error() const { return mechanical() - initial_total - contact_work - gravity_work + collision_loss; }
   // Zero up to the time-integration error of the penalty springs.
   double contact_error() const { return contact_work + contact_spring + damping_loss + friction_loss; }
 };

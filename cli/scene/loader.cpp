@@ -13,6 +13,7 @@
 #include "cli/scene/presets.hpp"
 #include "cli/scene/scene.hpp"
 #include "cli/scene/toml_detail.hpp"
+#include "rigid/convex_hull.hpp"
 #include "rigid/shape_error.hpp"
 #include "rigid/shape_files.hpp"
 #include "sph/kernel.hpp"
@@ -51,7 +52,7 @@ bool TargetSpec::contains(const Eigen::Vector3d& x) const {
 }
 
 rigid::SolverOptions Scene::rigid_options() const {
-  return {dimension == 2 ? rigid::Motion::planar : rigid::Motion::spatial, gravity};
+  return {dimension == 2 ? rigid::Motion::planar : rigid::Motion::spatial, gravity, collisions};
 }
 
 namespace {
@@ -235,6 +236,8 @@ class Loader {
     problems_.throw_if_any();
     read_impactors();
     problems_.throw_if_any();
+    read_collisions();
+    problems_.throw_if_any();
 
     // 3. The assembled target model must pass sph's own checks (a safety net: the keys are checked above).
     try {
@@ -376,7 +379,56 @@ class Loader {
     l.energy_interval = c.integer("energy_interval");
   }
 
-  void read_rigid() { scene_.rigid_backend = section("rigid").string("backend"); }
+  void read_rigid() {
+    const Section r = section("rigid");
+    scene_.rigid_backend = r.string("backend");
+    scene_.collisions.restitution = r.real("restitution");
+    scene_.collisions.friction = r.real("friction");
+  }
+
+  // Whether two impactors can meet: two or more, at least one moving (two walls cannot).
+  bool impactors_can_meet() const {
+    const auto moving = std::count_if(scene_.impactors.begin(), scene_.impactors.end(),
+                                      [](const ImpactorSpec& i) { return !i.fixed; });
+    return scene_.impactors.size() >= 2 && moving >= 1;
+  }
+
+  // rigid.collisions: given, or on exactly when impactors can meet (docs/decisions.md).
+  void read_collisions() {
+    const Section r = section("rigid");
+    const bool given = r.has("collisions");
+    const bool can_meet = impactors_can_meet();
+    const bool on = given ? r.boolean("collisions") : can_meet;
+    scene_.collisions.enabled = on;
+    if (on && scene_.rigid_backend == "reference") {
+      const std::string why =
+          given ? "key 'rigid.collisions' = true"
+                : "the scene has " + std::to_string(scene_.impactors.size()) +
+                      " impactors that can meet, so rigid collisions are on by default (key 'rigid.collisions'), and";
+      problem(given ? r.node("collisions") : (r.has("backend") ? r.node("backend") : root_.get("impactor")),
+              why + " rigid.backend = \"reference\" has no collision detection: accepted rigid.backend = \"bullet\" or "
+                    "\"ode\", or rigid.collisions = false (the impactors then pass through each other)");
+      return;
+    }
+    if (on && !can_meet)
+      warn(r.where("collisions"), "key 'rigid.collisions' = true has no effect: the scene has no two impactors that "
+                                  "can meet (two or more, one at least moving)");
+    if (!on)
+      for (const char* key : {"restitution", "friction"})
+        if (r.has(key))
+          warn(r.where(key), "key '" + r.name(key) + "' has no effect: rigid collisions are off (rigid.collisions)");
+    if (!on) return;
+    // Concave impactors collide as their convex hulls: say so, loudly, with by how much.
+    for (std::size_t i = 0; i < scene_.impactors.size(); ++i) {
+      const ImpactorSpec& imp = scene_.impactors[i];
+      if (rigid::is_convex(*imp.shape)) continue;
+      const double grown = rigid::convex_hull_measure(*imp.shape) / imp.shape->measure() - 1.0;
+      warn(detail::where(*root_.get("impactor")->as_array()->get(i), display_),
+           "impactor." + std::to_string(i) + " ('" + imp.name + "') is concave: rigid collisions use its convex hull, " +
+               number_text(100.0 * grown) + "% larger in " + (dimension_ == 2 ? "area" : "volume") +
+               " (the penalty contact with the target uses the exact shape; docs/rigid.md section 11)");
+    }
+  }
 
   void read_end() {
     const Section e = section("end");
@@ -1039,6 +1091,7 @@ class Loader {
     if (scene_.target.bodies.empty())
       target.insert_or_assign("clamp_layers", static_cast<std::int64_t>(scene_.target.clamp_layers));
     target.insert_or_assign("initial_temperature", scene_.target.initial_temperature);
+    effective.get("rigid")->as_table()->insert_or_assign("collisions", scene_.collisions.enabled);
     if (scene_.has_effect("gravity")) effective.insert_or_assign("gravity", vector_array(scene_.gravity, dimension_));
     toml::array no_impactors;
     toml::node* impactor_node = effective.get("impactor");
@@ -1059,6 +1112,10 @@ class Loader {
     for (const char* key : {"title", "description", "output", "end", "stability"}) model.erase(key);
     // A preset is a name for values already written into the tree: the values are the model.
     model.get("numerics")->as_table()->erase("preset");
+    // Without rigid collisions their keys change nothing: out of the model, so that a scene hashes as
+    // it did before rigid collisions existed (when impactors always passed through each other).
+    if (!scene_.collisions.enabled)
+      for (const char* key : {"collisions", "restitution", "friction"}) model.get("rigid")->as_table()->erase(key);
     std::uint64_t hash = fnv1a64(canonical_toml(model));
     for (const ImpactorSpec& imp : scene_.impactors) {
       std::string bytes;

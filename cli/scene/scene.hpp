@@ -127,6 +127,8 @@ struct Scene {
   int substeps = 1;       // SPH steps per rigid-body step
   std::string preset = "none";
   std::string rigid_backend = "bullet";
+  // Rigid collisions between impactors (and fixed ones): rigid.collisions, .restitution, .friction.
+  rigid::CollisionOptions collisions;
   Eigen::Vector3d gravity = Eigen::Vector3d::Zero();  // m/s^2, zero unless effect gravity
   OutputSpec output;
   EndSpec end;
@@ -143,7 +145,8 @@ struct Scene {
 
   bool has_effect(std::string_view canonical_name) const;
   std::string hash_hex() const;  // 16 lower-case hex digits
-  rigid::SolverOptions rigid_options() const;  // planar in 2D, spatial in 3D, with the scene's gravity
+  // Planar in 2D, spatial in 3D, with the scene's gravity and collisions.
+  rigid::SolverOptions rigid_options() const;
 };
 
 // Loads, overrides, validates. overrides: "key=value" strings (the --set option), the value a TOML

@@ -631,6 +631,25 @@ std::vector<KeySpec> build_schema() {
 
   // ---- [rigid] ----
   add(Key("rigid.backend", T::string).def("\"bullet\"").one_of(names_of_backends()).doc("Rigid-body solver."));
+  add(Key("rigid.collisions", T::boolean)
+          .computed("true with two or more impactors of which at least one moves, false otherwise")
+          .doc("Impactor-impactor and impactor-wall (fixed impactor) collisions by the rigid engine's own collision "
+               "detection and response: bullet or ode (the reference backend has none). Off: impactors pass "
+               "through each other. Either way each impactor meets the target through the penalty contact. "
+               "Impactors collide as the convex hulls of their shapes."));
+  add(Key("rigid.restitution", T::real)
+          .unit("-")
+          .def("0.5")
+          .ge(0)
+          .le(1)
+          .doc("Newton's coefficient of restitution e of rigid collisions: the normal relative velocity after is -e "
+               "times the one before (1 elastic, 0 the bodies stay together). Used only with collisions."));
+  add(Key("rigid.friction", T::real)
+          .unit("-")
+          .def("0.3")
+          .ge(0)
+          .doc("Coulomb friction coefficient mu of rigid collisions: tangential impulse <= mu x normal impulse (in "
+               "3D a four-sided pyramid). Used only with collisions."));
 
   // ---- [output] ----
   add(Key("output.interval", T::real)

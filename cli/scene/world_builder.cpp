@@ -13,6 +13,7 @@ std::unique_ptr<coupling::World<D>> build_world(const Scene& sc) {
   coupling::CouplingOptions options;
   options.contact = sc.contact;
   options.sph_substeps = sc.substeps;
+  options.collisions = sc.collisions;
   return std::make_unique<coupling::World<D>>(sc.target.model, std::move(particles), sc.rigid_backend,
                                               std::move(impactors), options);
 }
