@@ -402,12 +402,12 @@ class Loader {
     scene_.collisions.enabled = on;
     if (on && scene_.rigid_backend == "reference") {
       const std::string why =
-          given ? "key 'rigid.collisions' = true"
+          given ? "key 'rigid.collisions' = true needs a rigid backend with collision detection, but"
                 : "the scene has " + std::to_string(scene_.impactors.size()) +
-                      " impactors that can meet, so rigid collisions are on by default (key 'rigid.collisions'), and";
+                      " impactors that can meet, so rigid collisions are on by default (key 'rigid.collisions'), but";
       problem(given ? r.node("collisions") : (r.has("backend") ? r.node("backend") : root_.get("impactor")),
-              why + " rigid.backend = \"reference\" has no collision detection: accepted rigid.backend = \"bullet\" or "
-                    "\"ode\", or rigid.collisions = false (the impactors then pass through each other)");
+              why + " rigid.backend = \"reference\" has none: accepted rigid.backend = \"bullet\" or \"ode\", or "
+                    "rigid.collisions = false (the impactors then pass through each other)");
       return;
     }
     if (on && !can_meet)

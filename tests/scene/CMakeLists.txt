@@ -3,6 +3,7 @@
 grit_test(grit_scene_tests
   SOURCES
     bad_scenes_test.cpp
+    collisions_test.cpp
     effects_test.cpp
     good_scenes_test.cpp
     materials_test.cpp

@@ -7,3 +7,6 @@ grit_coarse_and_full(test_validation
   LABEL validation
   SWITCH GRIT_VALIDATION_FULL
   DEFINES GRIT_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
+# The grain-cloud case, coarse (seconds): several grains, rigid collisions between them.
+grit_test(test_grain_cloud SOURCES grain_cloud_test.cpp LIBS grit_app)
+target_compile_definitions(test_grain_cloud PRIVATE GRIT_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
