@@ -308,7 +308,9 @@ void print_summary(std::ostream& out, const Summary& s) {
   const coupling::EnergyBudget& e = s.energy;
   out << "  energy [" << (s.dimension == 2 ? "J/m" : "J") << "]: initial " << e.initial_total << "; impactor "
       << e.impactor_translational + e.impactor_rotational << ", target kinetic " << e.target_kinetic << ", internal "
-      << e.target_internal << " (plastic " << e.plastic_work << "), balance error " << e.balance_error() << "\n";
+      << e.target_internal << " (plastic " << e.plastic_work << ")";
+  if (e.collision_loss != 0.0) out << ", rigid collisions " << e.collision_loss;
+  out << ", balance error " << e.balance_error() << "\n";
 }
 
 }  // namespace grit::cli

@@ -45,7 +45,7 @@ struct OdeLibrary {
 // dContactBounce with bounce = e at any speed (bounce_vel 0), so the joint targets a normal
 // velocity -e v_n; soft ERP 0, no position correction (the default pushes apart at erp depth/dt,
 // with depth ~ u dt at the first contact: 0.2 u of spurious velocity); soft CFM 0, a hard contact;
-// Coulomb friction by dContactApprox1 (mu times the normal force, a pyramid in 3D). In planar
+// Coulomb friction, a pyramid in 3D, as a fixed point over whole solves (advance()). In planar
 // motion the points are moved to z = 0 and merged (the prism's two ends give the same point), the
 // normal and the one friction direction lie in the plane: ODE has no angular factor, and a point
 // at z = +-h would feel the slab's out-of-plane inertia.

@@ -20,11 +20,9 @@ TEST(GrainCloud, TwoGrainsCollideInTheAirAndComeApart) {
   grit::cli::RunOptions o;
   o.scene = fs::path(GRIT_CASES_DIR) / "grain_cloud_2d.toml";
   o.out = fs::temp_directory_path() / ("grit-grain-cloud-" + std::to_string(::getpid()));
-  // dx 250 um (the case: 100 um), no damage (mesh-dependent at this spacing, docs/validation.md),
-  // to 45 us: the last grain has left the plate by 41 us.
+  // dx 250 um (the case: 100 um), to 45 us: the last grain has left the plate by 41 us.
   o.overrides = {"target.resolution=250e-6", "end.time=45e-6", "output.fields=[\"position\"]",
-                 "output.interval=40e-6",
-                 "effects=[\"elasticity\", \"plasticity\", \"artificial_viscosity\", \"kgc\", \"mls\"]"};
+                 "output.interval=40e-6"};
   const grit::cli::RunResult r = grit::cli::run_scene_result(o, true);
   fs::remove_all(o.out);
   ASSERT_EQ(r.exit_code, 0) << r.summary.failure;
