@@ -13,8 +13,10 @@
 // are compared to round-off (kRoundOff of their scale: a few hundred operations of 1e-16).
 // What is not exact: where the contact acts. The solids overlap by the approach of the last step
 // at most, delta <= u_n dt, when the impulse acts, so a tangential impulse (friction) acts on an
-// arm uncertain by delta; a normal impulse's moment r x n does not depend on the depth. Friction
-// spins are compared to u_n dt mu J / I.
+// arm uncertain by delta; and an engine that clips against a tilted face (Bullet may take the
+// tip's face as the reference) places the point along the surface to delta cot(alpha), alpha the
+// angle between the faces. Where that matters the closed form is bracketed by its values at arms
+// moved that much (expect_tip_on_face, CubeCornerOnSlab), at dt = 1e-10 s.
 #include <gtest/gtest.h>
 
 #include <cmath>
