@@ -257,14 +257,15 @@ TEST(SequenceRestart, InterruptedInTheMiddleEndsWithTheUninterruptedTable) {
   const fs::path straight = fresh("straight"), halves = fresh("halves");
   ASSERT_EQ(run(straight).exit_code, 0);
 
-  // Ctrl-C 0.3 s after impact 1 is in the table: the stop lands inside impact 2 (0.8 s long).
+  // Ctrl-C 20 ms after impact 1 is in the table (polled every ms): the stop lands inside impact 2,
+  // which takes some 0.4 s on 2 cores and far more than 20 ms on any machine this suite runs on.
   // SIGINT is ignored outside the run, so a late one cannot end the test.
   auto previous = std::signal(SIGINT, SIG_IGN);
   std::atomic<bool> running{true};
   std::thread watcher([&] {
     while (running) {
       if (csv_rows(halves / "sequence.csv").size() >= 1) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(300));
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
         std::raise(SIGINT);
         return;
       }
