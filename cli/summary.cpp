@@ -10,6 +10,7 @@
 
 #include "cli/output/atomic_file.hpp"
 #include "cli/output/error.hpp"
+#include "cli/output/json_members.hpp"
 #include "cli/output/json_reader.hpp"
 #include "cli/output/json_writer.hpp"
 
@@ -183,34 +184,6 @@ void write_summary(const std::filesystem::path& path, const Summary& s) {
   output::write_file_atomically(path, j.str() + "\n");
 }
 
-namespace {
-
-Eigen::Vector3d vector3(const output::JsonValue& v) {
-  if (!v.is_array()) throw output::OutputError(std::string("expected an array of 3 numbers, found ") + output::JsonValue::type_name(v.type()));
-  const auto& items = v.items();
-  if (items.size() != 3) throw output::OutputError(std::to_string(items.size()) + " components, expected 3");
-  return {items[0].number_or_nan(), items[1].number_or_nan(), items[2].number_or_nan()};
-}
-
-std::vector<std::string> strings(const output::JsonValue& v) {
-  if (!v.is_array()) throw output::OutputError(std::string("expected an array of strings, found ") + output::JsonValue::type_name(v.type()));
-  std::vector<std::string> out;
-  for (const auto& item : v.items()) out.push_back(item.as_string());
-  return out;
-}
-
-template <class T>
-T count(const output::JsonValue& v) {
-  const double x = v.number_or_nan();
-  // Up to 2^53 every whole number is exact in a double.
-  const double top = std::min(0x1p53, static_cast<double>(std::numeric_limits<T>::max()));
-  if (!(x >= 0) || x != std::floor(x) || x > top)
- throw output::OutputError("expected a whole number from 0 to " + std::to_string(static_cast<long long>(top)));
-  return static_cast<T>(x);
-}
-
-}  // namespace
-
 Summary read_summary(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw output::OutputError(path.string() + ": cannot open");
@@ -221,80 +194,90 @@ Summary read_summary(const std::filesystem::path& path) {
 
 Summary parse_summary(std::string_view json, const std::string& origin) {
   try {
-    const output::JsonValue j = output::parse_json(json, origin);
+    const output::JsonValue document = output::parse_json(json, origin);
+    const output::JsonMembers j(origin, document, "", "(is this a grit summary.json, written by a grit run?)");
+    auto vector3 = [](const output::JsonMembers& m, std::string_view key) {
+      const std::vector<double> v = m.numbers3(key);
+      return Eigen::Vector3d(v[0], v[1], v[2]);
+    };
+    constexpr double size_max = static_cast<double>(std::numeric_limits<std::size_t>::max());
     Summary s;
-    s.scene = j.at("scene").as_string();
-    s.scene_hash = j.at("scene_hash").as_string();
-    s.title = j.at("title").as_string();
-    s.dimension = count<int>(j.at("dimension"));
-    s.rigid_backend = j.at("rigid_backend").as_string();
-    s.active_effects = strings(j.at("active_effects"));
-    s.end_reason = j.at("end_reason").as_string();
-    if (const auto* failure = j.find("failure")) s.failure = failure->as_string();
-    s.material = j.at("material").as_string();
-    s.resolution = j.at("resolution_m").number_or_nan();
-    s.overrides = strings(j.at("overrides"));
-    s.particles = count<std::size_t>(j.at("particles"));
-    s.steps = count<long>(j.at("steps"));
-    s.simulated_time = j.at("simulated_time_s").number_or_nan();
-    s.wall_time = j.at("wall_time_s").number_or_nan();
-    for (const output::JsonValue& i : j.at("impactors").items()) {
+    s.scene = j.string("scene");
+    s.scene_hash = j.string("scene_hash");
+    s.title = j.string("title");
+    const double dimension = j.number("dimension");
+    if (dimension != 2 && dimension != 3) j.fail("dimension", "expected 2 or 3", j.get("dimension"));
+    s.dimension = static_cast<int>(dimension);
+    s.rigid_backend = j.string("rigid_backend");
+    s.active_effects = j.strings("active_effects");
+    s.end_reason = j.string("end_reason");
+    if (j.find("failure")) s.failure = j.string("failure");
+    s.material = j.string("material");
+    s.resolution = j.number("resolution_m");
+    s.overrides = j.strings("overrides");
+    s.particles = static_cast<std::size_t>(j.whole_number("particles", size_max));
+    s.steps = static_cast<long>(j.whole_number("steps", static_cast<double>(std::numeric_limits<long>::max())));
+    s.simulated_time = j.number("simulated_time_s");
+    s.wall_time = j.number("wall_time_s");
+    for (std::size_t k = 0; k < j.array("impactors").size(); ++k) {
+      const output::JsonMembers i = j.element("impactors", k);
       ImpactorSummary m;
-      m.name = i.at("name").as_string();
-      m.shape_file = i.at("shape").as_string();
-      m.mass = i.at("mass_kg").number_or_nan();
-      m.speed = i.at("speed").number_or_nan();
-      m.impact_angle_deg = i.at("impact_angle_deg").number_or_nan();
-      m.theta_deg = i.at("theta_deg").number_or_nan();
-      m.initial_velocity = vector3(i.at("initial_velocity"));
-      m.rebound_velocity = vector3(i.at("rebound_velocity"));
-      m.angular_velocity = vector3(i.at("angular_velocity"));
-      m.rebound_speed = i.at("rebound_speed").number_or_nan();
-      m.rebound_angle_deg = i.at("rebound_angle_deg").number_or_nan();
-      m.restitution = i.at("restitution").number_or_nan();
+      m.name = i.string("name");
+      m.shape_file = i.string("shape");
+      m.mass = i.number("mass_kg");
+      m.speed = i.number("speed");
+      m.impact_angle_deg = i.number("impact_angle_deg");
+      m.theta_deg = i.number("theta_deg");
+      m.initial_velocity = vector3(i, "initial_velocity");
+      m.rebound_velocity = vector3(i, "rebound_velocity");
+      m.angular_velocity = vector3(i, "angular_velocity");
+      m.rebound_speed = i.number("rebound_speed");
+      m.rebound_angle_deg = i.number("rebound_angle_deg");
+      m.restitution = i.number("restitution");
       s.impactors.push_back(m);
     }
-    const output::JsonValue& crater = j.at("crater");
-    s.crater.depth = crater.at("depth_m").number_or_nan();
-    s.crater.length = crater.at("length_m").number_or_nan();
-    s.crater.lip_height = crater.at("lip_height_m").number_or_nan();
-    if (const auto* area = crater.find("area_m2")) s.crater.area = area->number_or_nan();
-    s.eroded_mass = j.at("eroded_mass").number_or_nan();
-    s.eroded_particles = count<std::size_t>(j.at("eroded_particles"));
-    const output::JsonValue& e = j.at("energy");
+    const output::JsonMembers crater = j.object("crater");
+    s.crater.depth = crater.number("depth_m");
+    s.crater.length = crater.number("length_m");
+    s.crater.lip_height = crater.number("lip_height_m");
+    if (crater.find("area_m2")) s.crater.area = crater.number("area_m2");
+    s.eroded_mass = j.number("eroded_mass");
+    s.eroded_particles = static_cast<std::size_t>(j.whole_number("eroded_particles", size_max));
+    const output::JsonMembers e = j.object("energy");
     coupling::EnergyBudget& b = s.energy;
-    b.initial_total = e.at("initial_total").number_or_nan();
-    b.impactor_translational = e.at("impactor_translational").number_or_nan();
-    b.impactor_rotational = e.at("impactor_rotational").number_or_nan();
-    b.target_kinetic = e.at("target_kinetic").number_or_nan();
-    b.target_internal = e.at("target_internal").number_or_nan();
-    b.plastic_work = e.at("plastic_work").number_or_nan();
-    b.contact_work = e.at("contact_work").number_or_nan();
-    b.contact_spring = e.at("contact_spring").number_or_nan();
-    b.damping_loss = e.at("damping_loss").number_or_nan();
-    b.friction_loss = e.at("friction_loss").number_or_nan();
-    b.gravity_work = e.at("gravity_work").number_or_nan();
-    if (const auto* loss = e.find("collision_loss")) b.collision_loss = loss->number_or_nan();  // absent before collisions
-    const output::JsonValue& stages = j.at("time_per_stage_s");
-    for (std::size_t k = 0; k < stages.keys().size(); ++k)
-      s.stage_seconds.emplace_back(stages.keys()[k], stages.items()[k].number_or_nan());
-    if (const output::JsonValue* q = j.find("sequence")) {
+    b.initial_total = e.number("initial_total");
+    b.impactor_translational = e.number("impactor_translational");
+    b.impactor_rotational = e.number("impactor_rotational");
+    b.target_kinetic = e.number("target_kinetic");
+    b.target_internal = e.number("target_internal");
+    b.plastic_work = e.number("plastic_work");
+    b.contact_work = e.number("contact_work");
+    b.contact_spring = e.number("contact_spring");
+    b.damping_loss = e.number("damping_loss");
+    b.friction_loss = e.number("friction_loss");
+    b.gravity_work = e.number("gravity_work");
+    if (e.find("collision_loss")) b.collision_loss = e.number("collision_loss");  // absent before collisions
+    const output::JsonMembers stages = j.object("time_per_stage_s");
+    for (const std::string& stage : j.get("time_per_stage_s").keys()) s.stage_seconds.emplace_back(stage, stages.number(stage));
+    if (j.find("sequence")) {
+      const output::JsonMembers q = j.object("sequence");
       SequenceTotals t;
-      t.impacts_planned = count<std::size_t>(q->at("impacts_planned"));
-      t.impacts_done = count<std::size_t>(q->at("impacts_done"));
-      t.initial_target_mass = q->at("initial_target_mass").number_or_nan();
-      t.target_mass = q->at("target_mass").number_or_nan();
-      t.initial_particles = count<std::size_t>(q->at("initial_particles"));
-      t.target_particles = count<std::size_t>(q->at("target_particles"));
-      t.eroded_mass = q->at("eroded_mass").number_or_nan();
-      t.eroded_particles = count<std::size_t>(q->at("eroded_particles"));
-      t.plastic_work = q->at("plastic_work").number_or_nan();
+      t.impacts_planned = static_cast<std::size_t>(q.whole_number("impacts_planned", size_max));
+      t.impacts_done = static_cast<std::size_t>(q.whole_number("impacts_done", size_max));
+      t.initial_target_mass = q.number("initial_target_mass");
+      t.target_mass = q.number("target_mass");
+      t.initial_particles = static_cast<std::size_t>(q.whole_number("initial_particles", size_max));
+      t.target_particles = static_cast<std::size_t>(q.whole_number("target_particles", size_max));
+      t.eroded_mass = q.number("eroded_mass");
+      t.eroded_particles = static_cast<std::size_t>(q.whole_number("eroded_particles", size_max));
+      t.plastic_work = q.number("plastic_work");
       s.sequence = t;
     }
     return s;
+  } catch (const output::OutputError&) {
+    throw;  // JsonMembers names the file and the key already
   } catch (const std::exception& error) {
-    // JsonError from the grammar (it names the origin already), OutputError from at() and the
-    // checks, std::logic_error from a member of the wrong type: all become OutputError naming the file.
+    // JsonError from the grammar names the origin already; anything else gets it.
     const std::string what = error.what();
     if (what.rfind(origin, 0) == 0) throw output::OutputError(what);
     throw output::OutputError(origin + ": " + what);

@@ -10,6 +10,6 @@ add_library(grit_compare STATIC
   report.cpp
   plots.cpp
   command.cpp)
-target_link_libraries(grit_compare PUBLIC grit_output grit_options)
+target_link_libraries(grit_compare PUBLIC grit_app grit_output grit_options)
 target_compile_definitions(grit_compare PRIVATE
   GRIT_PLOT_COMPARE_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot_compare.py")

@@ -1,5 +1,5 @@
 #pragma once
-// What `grit compare` needs of a run, read from its summary.json (docs/output.md section 7):
+// What `grit compare` needs of a run, read from its summary.json by cli::read_summary (docs/output.md section 7):
 // the case parameters (shape, material, per impactor speed, impact angle, theta) and the measured
 // quantities. Values written as null (NaN in the run) read as NaN.
 #include <cstddef>

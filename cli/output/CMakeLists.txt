@@ -8,6 +8,7 @@ add_library(grit_output STATIC
   checkpoint.cpp
   directory_lock.cpp
   hdf5_handle.cpp
+  json_members.cpp
   json_reader.cpp
   json_writer.cpp
   recorder.cpp

@@ -132,7 +132,8 @@ TEST(SummaryFile, ProblemsNameTheFileAndWhere) {
     cli::read_summary(dir / "summary.json");
     FAIL();
   } catch (const output::OutputError& e) {
-    EXPECT_EQ(std::string(e.what()), (dir / "summary.json").string() + ": member 'scene_hash' is missing");
+    EXPECT_EQ(std::string(e.what()), (dir / "summary.json").string() +
+                                         ": key \"scene_hash\" is missing (is this a grit summary.json, written by a grit run?)");
   }
   fs::remove_all(dir);
 }
