@@ -40,6 +40,8 @@ struct BenchOptions {
   std::vector<long> sizes = {10000, 100000, 1000000};
   std::vector<int> threads = {1, 2};
   int steps = 0;  // 0: chosen per size for ~2 s of work
+  std::vector<std::string> pair_cache = {"on"};  // "on", "off": numerics.pair_cache
+  bool stages = false;  // print each stage's share of the step
 };
 int run_bench_sph(const BenchOptions& options);
 

@@ -64,6 +64,9 @@ int main(int argc, char** argv) {
   bench_sph->add_option("--sizes", bench.sizes, "Particle counts")->check(CLI::PositiveNumber);
   bench_sph->add_option("--threads", bench.threads, "Thread counts")->check(CLI::PositiveNumber);
   bench_sph->add_option("--steps", bench.steps, "Timed steps per run (0: about 2 s of work)");
+  bench_sph->add_option("--pair-cache", bench.pair_cache, "numerics.pair_cache values to run (on, off)")
+      ->check(CLI::IsMember({"on", "off"}));
+  bench_sph->add_flag("--stages", bench.stages, "Print each stage's share of the step time");
 
   grit::cli::AccuracyOptions accuracy;
   auto* bench_accuracy = bench_cmd->add_subcommand(

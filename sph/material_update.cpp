@@ -76,10 +76,12 @@ void advance_deviatoric_stress(Particles<D>& p, const Elasticity& elastic, doubl
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (p.failed(i)) continue;  // failed particles carry no deviatoric stress
-    const Eigen::Matrix3d L = full_tensor<D>(p.velocity_gradient[i]);
-    Eigen::Matrix3d s = full_deviator(p, i);
-    update_deviatoric_stress(s, 0.5 * (L + L.transpose()), 0.5 * (L - L.transpose()), G, dt);
-    store_deviator(p, i, s);
+    if constexpr (D == 2) {
+      update_deviatoric_stress_plane_strain(p.deviatoric_stress[i], p.stress_zz[i], p.velocity_gradient[i], G, dt);
+    } else {
+      const Eigen::Matrix3d L = p.velocity_gradient[i];
+      update_deviatoric_stress(p.deviatoric_stress[i], 0.5 * (L + L.transpose()), 0.5 * (L - L.transpose()), G, dt);
+    }
   }
 }
 

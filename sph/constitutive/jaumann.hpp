@@ -39,6 +39,27 @@ inline void update_deviatoric_stress(Eigen::Matrix3d& s, const Eigen::Matrix3d& 
   s = rotated + (2.0 * shear_modulus * dt) * deviator(strain_rate);
 }
 
+// Plane strain, the same step on the in-plane block s [Pa] and s_zz [Pa] with the in-plane
+// velocity gradient L [1/s] (L_zz = 0): W has only w = W_xy, and the Cayley transform of W dt is
+// then the in-plane rotation Q = ((1 - a^2) I + 2a J)/(1 + a^2), a = w dt/2, J = [[0, 1], [-1, 0]]
+// ((I - aJ)^-1 = (I + aJ)/(1 + a^2) since J^2 = -I); s_zz is not rotated, and dev(edot)_zz =
+// -tr(edot)/3. Equal to update_deviatoric_stress on the 3x3 embedding (tests/sph/constitutive/
+// test_jaumann.cpp) at a tenth of its cost.
+inline void update_deviatoric_stress_plane_strain(Eigen::Matrix2d& s, double& s_zz, const Eigen::Matrix2d& L,
+                                                  double shear_modulus, double dt) noexcept {
+  const double a = 0.25 * dt * (L(0, 1) - L(1, 0));
+  const double inv = 1.0 / (1.0 + a * a);
+  const double c = (1.0 - a * a) * inv, sn = 2.0 * a * inv;
+  Eigen::Matrix2d q;
+  q << c, sn, -sn, c;
+  const double third_trace = (L(0, 0) + L(1, 1)) / 3.0;
+  const double k = 2.0 * shear_modulus * dt;
+  Eigen::Matrix2d dev_rate;
+  dev_rate << L(0, 0) - third_trace, 0.5 * (L(0, 1) + L(1, 0)), 0.5 * (L(0, 1) + L(1, 0)), L(1, 1) - third_trace;
+  s = q * s * q.transpose() + k * dev_rate;
+  s_zz -= k * third_trace;
+}
+
 // von Mises equivalent stress sqrt(3/2 s:s) of a deviatoric stress s [Pa].
 [[nodiscard]] inline double von_mises(const Eigen::Matrix3d& s) noexcept { return std::sqrt(1.5 * s.squaredNorm()); }
 

@@ -134,3 +134,28 @@ TEST(Jaumann, EquivalentStrainRateOfStandardPaths) {
 }
 
 }  // namespace
+
+// The plane-strain closed form is the 3x3 update on the embedding, for any in-plane gradient:
+// the same rotation (the Cayley transform in closed form) and the same deviatoric rate, so the two
+// differ by round-off only (a few ulps of the largest term: 1e-13 of it leaves room for ~500).
+TEST(Jaumann, PlaneStrainClosedFormEqualsTheEmbedding) {
+  const double G = 26e9;
+  const double gradients[][4] = {{3e4, -2e5, 7e5, -1e4}, {0.0, 1e6, -1e6, 0.0}, {-5e5, 0.0, 0.0, 2e5}, {1e3, 2e3, -4e3, 5e2}};
+  for (const auto& g : gradients)
+    for (const double dt : {1e-9, 1e-7, 1e-6}) {
+      Eigen::Matrix2d L;
+      L << g[0], g[1], g[2], g[3];
+      const Matrix3d s3 = plane_strain_deviator();
+      Eigen::Matrix2d s2 = s3.topLeftCorner<2, 2>();
+      double s_zz = s3(2, 2);
+      grit::sph::update_deviatoric_stress_plane_strain(s2, s_zz, L, G, dt);
+      Matrix3d L3 = Matrix3d::Zero();
+      L3.topLeftCorner<2, 2>() = L;
+      Matrix3d expected = s3;
+      update_deviatoric_stress(expected, 0.5 * (L3 + L3.transpose()), 0.5 * (L3 - L3.transpose()), G, dt);
+      const double scale = std::max(s3.norm(), 2.0 * G * dt * L.norm());
+      EXPECT_LT((s2 - expected.topLeftCorner<2, 2>()).norm(), 1e-13 * scale) << "dt " << dt;
+      EXPECT_LT(std::abs(s_zz - expected(2, 2)), 1e-13 * scale) << "dt " << dt;
+      EXPECT_EQ(expected(0, 2), 0.0);  // the embedding stays plane
+    }
+}
