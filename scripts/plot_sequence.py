@@ -22,26 +22,17 @@ import matplotlib
 matplotlib.use("Agg")  # headless
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from grit_table import read_columns, text  # noqa: E402,F401
 
 
 def say(message):
     print(f"plot_sequence: {message}")
 
 
-def text(value):
-    return value.decode() if isinstance(value, bytes) else str(value)
-
-
 def read(path):
     """Columns {name: array}, units {name: unit}, root attributes, profiles (x, surface rows)."""
     with h5py.File(path, "r") as f:
-        names = [text(n) for n in f.attrs["columns"]]
-        columns, units = {}, {}
-        for name in names:
-            d = f[name]
-            columns[name] = d.asstr()[...] if h5py.check_string_dtype(d.dtype) else d[...]
-            units[name] = text(d.attrs.get("unit", ""))
-        attrs = {k: f.attrs[k] for k in f.attrs}
+        columns, units, attrs = read_columns(f)
         x = f["profiles/x"][...]
         surface = f["profiles/surface"][...]
     return columns, units, attrs, x, surface

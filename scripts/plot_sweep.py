@@ -25,27 +25,17 @@ import matplotlib
 matplotlib.use("Agg")  # headless
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from grit_table import read_columns, text  # noqa: E402,F401
 
 
 def say(message):
     print(f"plot_sweep: {message}")
 
 
-def text(value):
-    return value.decode() if isinstance(value, bytes) else str(value)
-
-
 def read_table(path):
     """{column: numpy array}, {column: unit}, root attributes."""
     with h5py.File(path, "r") as f:
-        names = [text(n) for n in f.attrs["columns"]]
-        columns, units = {}, {}
-        for name in names:
-            d = f[name]
-            columns[name] = d.asstr()[...] if h5py.check_string_dtype(d.dtype) else d[...]
-            units[name] = text(d.attrs.get("unit", ""))
-        attrs = {k: f.attrs[k] for k in f.attrs}
-    return columns, units, attrs
+        return read_columns(f)
 
 
 def label(name, units):
