@@ -2,6 +2,7 @@
 // sph::Material.
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <stdexcept>
 
 #include "cli/scene/scene.hpp"
@@ -199,6 +200,8 @@ ResolvedMaterial resolve_material(const MaterialSources& s, const sph::Effects& 
   m.damage.melt_temperature = melt;
   m.damage.minimum_failure_strain = real("damage.minimum_failure_strain", 0.01);
   m.damage.triaxiality_cutoff = real("damage.triaxiality_cutoff", -1.0 / 3.0);
+  m.damage.maximum_triaxiality =
+      real("damage.maximum_triaxiality", std::numeric_limits<double>::infinity());
   m.specific_heat = real("specific_heat", 0.0);
   m.taylor_quinney = real("taylor_quinney", 0.9);
   m.initial_temperature = room;

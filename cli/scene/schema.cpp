@@ -402,6 +402,13 @@ std::vector<KeySpec> build_schema() {
           .minus_infinity()
           .with({"damage"})
           .doc("No damage at stress triaxiality <= this (Bao & Wierzbicki: -1/3); -inf switches the cutoff off."));
+  add(Key("material.damage.maximum_triaxiality", T::real)
+          .unit("-")
+          .optional("the fit at every triaxiality")
+          .with({"damage"})
+          .doc("Upper end of the triaxiality range the D1..D3 fit was made on; beyond it eps_f continues as "
+               "Rice & Tracey's void growth, eps_f(max) exp(-1.5 (sigma* - max)). Must exceed "
+               "triaxiality_cutoff, with D1 + D2 exp(D3 max) > 0."));
 
   // ---- [[impactor]] ----
   add(Key("impactor[].name", T::string).computed("\"impactor N\" (N from 0)").doc("Name in the output."));

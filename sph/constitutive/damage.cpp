@@ -1,5 +1,6 @@
 #include "sph/constitutive/damage.hpp"
 
+#include <cmath>
 #include <limits>
 
 #include "sph/constitutive/parameter_check.hpp"
@@ -23,6 +24,11 @@ void JohnsonCookDamage::validate() const {
   // -infinity switches the cutoff off; NaN is rejected.
   if (std::isnan(triaxiality_cutoff) || triaxiality_cutoff == std::numeric_limits<double>::infinity())
     detail::throw_bad_parameter(model, "triaxiality_cutoff", triaxiality_cutoff, "a finite value or -infinity");
+  // The continuation starts from a positive fit value: a range that reaches past the fit's zero is no range.
+  if (std::isnan(maximum_triaxiality) || !(maximum_triaxiality > triaxiality_cutoff) ||
+      (std::isfinite(maximum_triaxiality) && !(D1 + D2 * std::exp(D3 * maximum_triaxiality) > 0.0)))
+    detail::throw_bad_parameter(model, "maximum_triaxiality", maximum_triaxiality,
+                                "a value > triaxiality_cutoff (or +infinity) at which D1 + D2 exp(D3 sigma*) > 0");
 }
 
 }  // namespace grit::sph

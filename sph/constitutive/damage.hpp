@@ -3,11 +3,16 @@
 //   D += depsp / eps_f,
 //   eps_f = max( (D1 + D2 exp(D3 sigma*)) (1 + D4 ln max(epsdot/epsdot0, 1)) (1 + D5 T*), eps_f,min ),
 //   sigma* = -p / sigma_eq (stress triaxiality), T* homologous temperature clamped to [0, 1].
+// Beyond sigma*_max = maximum_triaxiality, the end of the triaxiality range the fit was made on, the
+// stress term continues as Rice & Tracey's (1969) void-growth law, continuous at sigma*_max:
+//   (D1 + D2 exp(D3 sigma*_max)) exp(-3/2 (sigma* - sigma*_max)),
+// instead of the fit's extrapolation, which for D1 < 0 falls to zero at a finite sigma*.
 // No damage accumulates at sigma* <= triaxiality_cutoff (Bao & Wierzbicki 2005: no ductile fracture
 // below sigma* = -1/3, i.e. under strong compression). The particle has failed at D >= 1.
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "sph/constitutive/thermal.hpp"
 
@@ -28,16 +33,26 @@ struct JohnsonCookDamage {
   // response to 1 % plastic strain in strong triaxial tension.
   double minimum_failure_strain = 0.01;
   double triaxiality_cutoff = -1.0 / 3.0;  // [-]; no damage at sigma* <= cutoff (Bao-Wierzbicki)
+  // [-]; upper end of the fit's triaxiality range; +infinity: the fit everywhere.
+  double maximum_triaxiality = std::numeric_limits<double>::infinity();
+  static constexpr double rice_tracey_exponent = 1.5;  // void growth rate ~ exp(3/2 sigma*) [Rice & Tracey 1969]
+
+  // The stress term of eps_f [-]: the fit up to maximum_triaxiality, Rice-Tracey beyond.
+  [[nodiscard]] double stress_term(double triaxiality) const noexcept {
+    if (triaxiality > maximum_triaxiality)
+      return (D1 + D2 * std::exp(D3 * maximum_triaxiality)) *
+             std::exp(-rice_tracey_exponent * (triaxiality - maximum_triaxiality));
+    return D1 + D2 * std::exp(D3 * triaxiality);
+  }
 
   // eps_f(sigma*, epsdot, T) [-], >= minimum_failure_strain. May be +infinity (e.g. D3 sigma* overflow), never NaN
   // for finite inputs.
   [[nodiscard]] double failure_strain(double triaxiality, double equivalent_strain_rate,
                                       double temperature) const noexcept {
-    const double stress_term = D1 + D2 * std::exp(D3 * triaxiality);
     const double rate_term = 1.0 + D4 * std::log(std::max(equivalent_strain_rate / reference_strain_rate, 1.0));
     const double thermal_term =
         D5 == 0.0 ? 1.0 : 1.0 + D5 * homologous_temperature(temperature, room_temperature, melt_temperature);
-    const double eps_f = stress_term * rate_term * thermal_term;
+    const double eps_f = stress_term(triaxiality) * rate_term * thermal_term;
     return eps_f > minimum_failure_strain ? eps_f : minimum_failure_strain;  // a NaN product also gets the floor
   }
 

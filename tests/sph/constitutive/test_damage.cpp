@@ -72,6 +72,38 @@ TEST(JohnsonCookDamage, FailureStrainIsFlooredAtHighTriaxiality) {
   EXPECT_EQ(d.failure_strain(2.0, 1.0, 293.0), 0.05);
 }
 
+// Beyond maximum_triaxiality the stress term is Rice-Tracey's exp(-3/2 (sigma* - max)) times the fit at max:
+// continuous at max, positive everywhere (no floor reached), and the fit itself below max. Al at max = 1:
+// eps_f(1) = -0.77 + 1.45 exp(-0.47) = 0.13627..., eps_f(2) = eps_f(1) exp(-1.5), eps_f(1.35) > 0 where the
+// fit alone is 0.01 (floored). Each value is a few operations on O(1) numbers: 1e-15 relative.
+TEST(JohnsonCookDamage, RiceTraceyContinuationBeyondTheFitsRange) {
+  JohnsonCookDamage d = aluminium();
+  d.maximum_triaxiality = 1.0;
+  const double at_max = -0.77 + 1.45 * std::exp(-0.47);
+  EXPECT_NEAR(d.failure_strain(1.0, 1.0, 293.0), at_max, 1e-15);
+  EXPECT_NEAR(d.failure_strain(1.0 + 1e-9, 1.0, 293.0), at_max, 1e-9);  // continuous
+  EXPECT_NEAR(d.failure_strain(2.0, 1.0, 293.0), at_max * std::exp(-1.5), 1e-15);
+  EXPECT_NEAR(d.failure_strain(1.35, 1.0, 293.0), at_max * std::exp(-0.525), 1e-15);  // fit alone: the floor
+  EXPECT_NEAR(d.failure_strain(0.5, 1.0, 293.0), -0.77 + 1.45 * std::exp(-0.235), 1e-15);  // the fit below
+  // Far beyond, the exponential decays to the floor, never below it, never NaN.
+  EXPECT_EQ(d.failure_strain(10.0, 1.0, 293.0), 0.01);
+  EXPECT_EQ(d.failure_strain(1e300, 1.0, 293.0), 0.01);
+  // Default (+inf): the fit everywhere, as before.
+  EXPECT_EQ(aluminium().failure_strain(2.0, 1.0, 293.0), 0.01);
+}
+
+TEST(JohnsonCookDamage, ValidateRejectsARangeBeyondTheFitsZero) {
+  JohnsonCookDamage d = aluminium();
+  d.maximum_triaxiality = 1.0;
+  EXPECT_NO_THROW(d.validate());
+  d.maximum_triaxiality = 1.5;  // the fit is negative there: -0.77 + 1.45 exp(-0.705) < 0
+  EXPECT_THROW(d.validate(), std::invalid_argument);
+  d.maximum_triaxiality = -0.5;  // below the cutoff
+  EXPECT_THROW(d.validate(), std::invalid_argument);
+  d.maximum_triaxiality = std::nan("");
+  EXPECT_THROW(d.validate(), std::invalid_argument);
+}
+
 // Bao-Wierzbicki cutoff: no damage at sigma* <= -1/3, damage just above it.
 TEST(JohnsonCookDamage, NoDamageBelowTriaxialityCutoff) {
   const JohnsonCookDamage d = aluminium();
