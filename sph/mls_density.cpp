@@ -20,11 +20,16 @@ std::size_t mls(Particles<D>& p, const NeighbourGrid<D>& grid, const Numerics& n
 #pragma omp parallel for schedule(static) reduction(+ : fallbacks)
   for (std::size_t i = 0; i < n; ++i) {
     const Vec<D> xi = p.position[i];
+    // Failed and intact particles are two phases: failed material opens voids freely (no tension),
+    // so its density falls below rho0; averaging across the interface would pull the intact
+    // particles' density down with it, i.e. put them in tension without any work done.
+    const bool failed_i = p.failed(i);
     // Self term: x_ii = 0, p = e1.
     Mp A = Mp::Zero();
     A(0, 0) = p.mass[i] / p.density[i] * w0;
     double shepard_mass = p.mass[i] * w0, shepard_volume = A(0, 0);
     for (const Index j : grid.neighbours(i)) {
+      if (p.failed(j) != failed_i) continue;
       const Vec<D> xij = xi - p.position[j];
       const double w = K::value(xij.norm(), h);
       Vp q;
@@ -46,6 +51,7 @@ std::size_t mls(Particles<D>& p, const NeighbourGrid<D>& grid, const Numerics& n
     const Vp beta = A.ldlt().solve(Vp::Unit(0));
     double rho = p.mass[i] * beta[0] * w0;
     for (const Index j : grid.neighbours(i)) {
+      if (p.failed(j) != failed_i) continue;
       const Vec<D> xij = xi - p.position[j];
       rho += p.mass[j] * (beta[0] + beta.template tail<D>().dot(xij)) * K::value(xij.norm(), h);
     }

@@ -4,6 +4,7 @@
 //   beta = A_i^-1 e1,  A_i = sum_j V_j W_ij p p^T,  p = [1, x_ij],
 // which reproduces a linear density field exactly. Where A is ill-conditioned (too few
 // neighbours) the zeroth-order Shepard filter rho_i = sum m_j W / sum V_j W is used instead.
+// With damage, failed and intact particles are separate phases: each sums over its own phase only.
 #include <cstddef>
 #include <vector>
 
