@@ -157,3 +157,24 @@ TEST(MlsDensity, ShepardFallbackKeepsUniformDensity) {
   EXPECT_NEAR(p.density[0], 1000.0, 1e-9);
   EXPECT_NEAR(p.density[1], 1000.0, 1e-9);
 }
+
+// Failed and intact particles are separate phases (the damage cascade, docs/validation.md section 1):
+// next to a failed region dilated to 0.9 rho0, the intact particles must keep rho0, and the failed ones
+// their 0.9 rho0. Each phase holds a uniform density, which MLS (or Shepard at a sparse edge)
+// reproduces exactly within its own phase; summing across the interface would mix the two (a step is
+// not linear) and put the intact edge in tension, p = K (rho/rho0 - 1), without any work done.
+// Tolerance: round-off of sums of ~30 terms of O(1): 1e-12 relative.
+TEST(MlsDensity, FailedAndIntactParticlesAreSeparatePhases) {
+  const double dx = 1e-3;
+  auto model = test_models::elastic_model(1000.0, 1e9, 0.3, dx);
+  Particles<2> p = lattice_block<2>(Vec<2>::Zero(), Vec<2>::Constant(20 * dx), dx, 1000.0);
+  p.damage.assign(p.size(), 0.0);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.position[i].x() < 10 * dx) p.damage[i] = 1.0, p.density[i] = 900.0;  // same mass, larger volume
+  NeighbourGrid<2> grid;
+  grid.build(p.position, 2.0 * model.numerics.smoothing_length());
+  std::vector<double> scratch;
+  reinitialise_density_mls(p, grid, model.numerics, scratch);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    ASSERT_NEAR(p.density[i], p.failed(i) ? 900.0 : 1000.0, 1e-12 * 1000.0) << "particle " << i;
+}
