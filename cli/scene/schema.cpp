@@ -404,7 +404,7 @@ std::vector<KeySpec> build_schema() {
           .doc("No damage at stress triaxiality <= this (Bao & Wierzbicki: -1/3); -inf switches the cutoff off."));
   add(Key("material.damage.maximum_triaxiality", T::real)
           .unit("-")
-          .optional("the fit at every triaxiality")
+          .computed("the fit at every triaxiality (+inf)")
           .with({"damage"})
           .doc("Upper end of the triaxiality range the D1..D3 fit was made on; beyond it eps_f continues as "
                "Rice & Tracey's void growth, eps_f(max) exp(-1.5 (sigma* - max)). Must exceed "
