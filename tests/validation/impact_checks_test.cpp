@@ -24,13 +24,13 @@ fs::path square_case() { return fs::path(GRIT_CASES_DIR) / "square_al6061_2d.tom
 fs::path rhombus_case() { return fs::path(GRIT_CASES_DIR) / "rhombus_copper_2d.toml"; }
 
 // Runs a case with overrides; few frames, positions only. Coarse (the CI variant): at twice the
-// case's spacing; and without damage unless asked. Johnson-Cook damage without regularisation is mesh-dependent:
-// at dx = 200 um strain localises within one particle and the oblique square fails 200 particles
-// (8 mm^2) and ploughs 2.2 mm deep, where the case at 100 um cuts 0.39 mm (docs/validation.md).
+// case's spacing. With damage as written unless asked: before the MLS filter kept failed and intact
+// particles apart, damage ran away at dx = 200 um (the cascade, docs/validation.md section 1), so the
+// coarse checks left it out.
 enum class Damage { as_written, left_out };
 
 Summary run(const fs::path& scene, std::vector<std::string> overrides, bool coarse = !full,
-            Damage damage = full ? Damage::as_written : Damage::left_out) {
+            Damage damage = Damage::as_written) {
   static int serial = 0;
   grit::cli::RunOptions o;
   o.scene = scene;
@@ -76,6 +76,20 @@ TEST(SquareA1, CraterUnderTheEnergyBoundAndForwardRotation) {
   // centre, and its moment r x F is negative for any direction within 31 deg of -V.
   EXPECT_LT(omega(s), 0.0);
   EXPECT_GT(imp.rebound_velocity.y(), 0.0) << "it rebounds";
+}
+
+// The damage cascade (docs/validation.md section 1): at theta = -20 deg the front of failures once
+// eroded 27 g/m (10 mm^2) after the impact, with 305 J/m of plastic work from 233 J/m. With damage,
+// the energy bounds of CraterUnderTheEnergyBound must hold here too: crater S <= E/A, eroded mass
+// <= rho E/A (a detached chip is displaced material), plastic work <= E (it cannot exceed the impact
+// energy: the run's energy budget closes, and kinetic and internal energy are what the impact brought).
+TEST(SquareCascade, DamagedImpactStaysUnderTheEnergyBound) {
+  const Summary s = run(square_case(), {"impactor.0.theta_deg=-20.0"});
+  const auto& imp = s.impactors[0];
+  const double kinetic = 0.5 * imp.mass * imp.speed * imp.speed;  // J/m
+  EXPECT_LT(s.crater.area, kinetic / 324e6);
+  EXPECT_LT(s.eroded_mass, 2700.0 * kinetic / 324e6);
+  EXPECT_LT(s.energy.plastic_work, kinetic);
 }
 
 TEST(SquareNormalImpact, MirrorOrientationsSpinOppositeWays) {
