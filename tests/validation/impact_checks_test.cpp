@@ -127,7 +127,7 @@ TEST(SquareA1, RotationScalesWithSpeed) {
   // Rigid-plastic dimensional analysis: omega a / V = f(theta, alpha, rho V^2 / sigma_y), and the
   // last group changes f only weakly (Dong et al. 2017: rotation is set mainly by theta and alpha).
   // Over V = 30..80 m/s the sense stays, and omega a / V stays within a factor of 1.5. Without
-  // damage, whose cascade at some conditions is an open defect (docs/validation.md).
+  // damage: written while the damage cascade (docs/validation.md section 1, since fixed) was open.
   std::vector<double> scaled;
   for (const double v : {30.0, 51.0, 80.0}) {
     const Summary s = run(square_case(), {"impactor.0.speed=" + std::to_string(v)}, false, Damage::left_out);
@@ -142,7 +142,7 @@ TEST(SquareA1, KinematicsConvergeWithResolution) {
   // dx = 125, 100, 62.5 um (each divides the 12 x 5 mm target): the change from the middle to the
   // finest spacing must be smaller than from the coarsest to the middle, for the rebound velocity
   // and omega (first-order convergence shrinks the change by the spacing ratio). Without damage:
-  // with it the case does not converge (the cascade of docs/validation.md appears at 62.5 um).
+  // with it the case did not converge while the damage cascade was open (it appeared at 62.5 um).
   std::vector<Summary> runs;
   for (const char* dx : {"125e-6", "100e-6", "62.5e-6"})
     runs.push_back(run(square_case(), {std::string("target.resolution=") + dx}, false, Damage::left_out));
