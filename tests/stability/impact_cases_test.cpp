@@ -192,29 +192,36 @@ TEST(Stability, LongRunAfterReboundSettles) {
   // grow; and no particle may move faster than the impactor came in.
   const double v = 100.0;
   const auto sc = impact_scene({"impactor.0.impact_angle_deg=60.0", "impactor.0.theta_deg=20.0"}, v);
-  double energy_at_rebound = -1.0, largest_energy_after = 0.0, fastest_after = 0.0;
-  long rebound_step = -1;
-  bool in_contact_before = false;
+  // A spinning square may touch again after its rebound (a second contact gives the target energy):
+  // the energy is compared within each contact-free interval, from the energy at its start.
+  double energy_at_rebound = -1.0, interval_start_energy = -1.0, largest_growth = 0.0, fastest_after = 0.0;
+  long rebound_step = -1, later_contact_steps = 0;
+  bool in_contact_before = false, was_in_contact = false;
   const CaseOutcome o = run_case<2>(sc, steps_for(full ? 60e-6 : 20e-6, sc.target.resolution), false,
                                     [&](const grit::coupling::World<2>& w) {
                                       in_contact_before = in_contact_before || w.in_contact();
+                                      if (w.in_contact() && rebound_step >= 0) ++later_contact_steps;
+                                      const bool starts = was_in_contact && !w.in_contact();
+                                      was_in_contact = w.in_contact();
                                       if (w.in_contact() || !in_contact_before) return;
                                       const auto e = w.energy();
                                       const double target = e.target_kinetic + e.target_internal;
                                       if (rebound_step < 0) rebound_step = w.steps(), energy_at_rebound = target;
-                                      largest_energy_after = std::max(largest_energy_after, target);
+                                      if (starts) interval_start_energy = target;
+                                      largest_growth = std::max(largest_growth, target / interval_start_energy - 1.0);
                                       const auto& p = w.target().particles();
                                       for (std::size_t i = 0; i < p.size(); ++i)
                                         fastest_after = std::max(fastest_after, p.velocity[i].norm());
                                     });
   print_extremes(o);
-  std::printf("  contact ended at step %ld of %ld; target energy %.6g -> at most %.6g J/m; fastest particle %.3g m/s\n",
-              rebound_step, o.steps, energy_at_rebound, largest_energy_after, fastest_after);
+  std::printf("  contact ended at step %ld of %ld; target energy %.6g J/m, grew at most %.3g out of contact "
+              "(%ld later steps in contact); fastest particle %.3g m/s\n",
+              rebound_step, o.steps, energy_at_rebound, largest_growth, later_contact_steps, fastest_after);
   expect_stable(o);
   ASSERT_GT(rebound_step, 0);
   EXPECT_GT(o.steps - rebound_step, 2 * rebound_step) << "the run lasts well beyond the contact";
   // Round-off of a sum of ~1e3 terms over ~1e4 steps: 1e-9 relative is generous.
-  EXPECT_LE(largest_energy_after, energy_at_rebound * (1.0 + 1e-9));
+  EXPECT_LE(largest_growth, 1e-9);
   EXPECT_LT(fastest_after, v);
 }
 
