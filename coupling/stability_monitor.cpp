@@ -36,6 +36,7 @@ std::string StabilityViolation::message() const {
   if (particle >= 0) m << ", particle " << particle << " at (" << position.transpose() << ") m";
   if (quantity == "energy growth") m << " (of the initial energy plus the work of gravity: some force is creating energy)";
   if (quantity == "penetration") m << " (of dx, inside an impactor)";
+  if (!cause.empty()) m << "; set by " << cause;
   return m.str();
 }
 
@@ -109,6 +110,7 @@ std::optional<StabilityViolation> StabilityMonitor<D>::check(const World<D>& wor
     extremes_.min_time_step_ratio = std::min(extremes_.min_time_step_ratio, ratio);
     if (ratio < limits_.min_time_step_ratio) {
       v.quantity = "time step", v.value = ratio, v.bound = limits_.min_time_step_ratio;
+      v.cause = world.time_step_limit();
       return v;
     }
   }

@@ -40,6 +40,7 @@ struct StabilityViolation {
   long particle = -1;          // particle id, -1 when the quantity is global
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // of the particle, m
   double value = 0.0, bound = 0.0;
+  std::string cause;  // what set the quantity, where known (the time step's limit)
   std::string message() const;  // one line: what, where, when, against which bound
 };
 

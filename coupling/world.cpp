@@ -104,15 +104,34 @@ double World<D>::mass(std::size_t k) const {
 }
 
 template <int D>
-double World<D>::time_step() const {
-  double dt = std::min(target_.stable_time_step().dt, contact_dt_);
+double World<D>::time_step() {
+  const sph::TimeStepLimit sph_limit = target_.stable_time_step();
+  double dt = sph_limit.dt;
+  limit_ = {sph_limit.criterion == "cfl" ? TimeStepSource::cfl : TimeStepSource::acceleration,
+            static_cast<long>(sph_limit.particle)};
+  if (contact_dt_ < dt) dt = contact_dt_, limit_ = {TimeStepSource::contact_stiffness, -1};
   // The surface must not sweep through the contact layer in one step.
-  for (const ImpactorState& s : states_) {
+  for (std::size_t k = 0; k < states_.size(); ++k) {
+    const ImpactorState& s = states_[k];
     const double speed = s.velocity.norm() + s.angular_velocity.norm() * s.shape->bounding_radius();
-    if (speed > 0.0)
-      dt = std::min(dt, options_.surface_motion_factor * contact_.contact_distance() / speed);
+    if (speed > 0.0 && options_.surface_motion_factor * contact_.contact_distance() / speed < dt) {
+      dt = options_.surface_motion_factor * contact_.contact_distance() / speed;
+      limit_ = {TimeStepSource::surface_motion, static_cast<long>(k)};
+    }
   }
   return dt;
+}
+
+template <int D>
+std::string World<D>::time_step_limit() const {
+  switch (limit_.kind) {
+    case TimeStepSource::cfl: return "the CFL limit of particle " + std::to_string(target_.particles().id[limit_.index]);
+    case TimeStepSource::acceleration:
+      return "the acceleration limit of particle " + std::to_string(target_.particles().id[limit_.index]);
+    case TimeStepSource::contact_stiffness: return "the penalty contact's stiffness limit";
+    case TimeStepSource::surface_motion: return "the surface motion of impactor '" + impactors_[limit_.index].name + "'";
+  }
+  return "";
 }
 
 template <int D>

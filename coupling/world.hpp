@@ -107,6 +107,8 @@ class World {
   long steps() const { return steps_; }
   bool in_contact() const { return !contact_.pairs().empty(); }
   double last_time_step() const { return last_dt_; }
+  // What set the last substep's dt, in words (a particle by its id, or an impactor by its name).
+  std::string time_step_limit() const;
 
   EnergyBudget energy() const;
 
@@ -120,7 +122,12 @@ class World {
   Eigen::Vector3d total_angular_momentum() const;
 
  private:
-  double time_step() const;
+  double time_step();  // also records what set it
+  struct TimeStepSource {
+    enum Kind { cfl, acceleration, contact_stiffness, surface_motion } kind = cfl;
+    long index = -1;  // the particle (cfl, acceleration) or the impactor (surface motion)
+  };
+  TimeStepSource limit_;
 
   sph::Target<D> target_;
   CouplingOptions options_;

@@ -112,6 +112,9 @@ TEST(StabilityMonitor, CollapsingTimeStepIsCaught) {
   ASSERT_TRUE(v.has_value());
   EXPECT_EQ(v->quantity, "time step");
   EXPECT_LT(v->value, 0.5);
+  // The diagnosis names the limit and the particle that set the step.
+  EXPECT_EQ(v->cause, "the CFL limit of particle " + std::to_string(p.id[i]));
+  EXPECT_NE(v->message().find("; set by the CFL limit of particle " + std::to_string(p.id[i])), std::string::npos);
 }
 
 TEST(StabilityMonitor, LimitsAreValidated) {
