@@ -34,7 +34,9 @@
 namespace grit::rigid {
 namespace {
 
+using testing::bit_identical;
 using testing::kSteelDensity;
+using testing::snapshot;
 
 constexpr double kSide = 4.78e-3;      // m: the paper's square
 constexpr double kSpeed = 10.0;        // m/s, each body's
@@ -374,25 +376,6 @@ TEST(CollisionAgreement, BulletAndOdeAgreeOnAnOffsetSlidingFaceContact) {
   const double w_tol = mu * j * kSpeed * dt / inertia, v_tol = w_tol * kSide;
   for (std::size_t i = 0; i < runs[0].size(); ++i)
     EXPECT_NEAR(runs[0][i], runs[1][i], i % 3 == 2 ? w_tol : v_tol) << "component " << i;
-}
-
-// Every double of every body's pose and velocities, to compare bit for bit.
-std::vector<double> snapshot(const Solver& solver) {
-  std::vector<double> out;
-  for (BodyId b = 0; b < solver.body_count(); ++b) {
-    const Pose p = solver.pose(b);
-    out.insert(out.end(), p.position.data(), p.position.data() + 3);
-    out.insert(out.end(), p.orientation.coeffs().data(), p.orientation.coeffs().data() + 4);
-    const Eigen::Vector3d v = solver.linear_velocity(b), w = solver.angular_velocity(b);
-    out.insert(out.end(), v.data(), v.data() + 3);
-    out.insert(out.end(), w.data(), w.data() + 3);
-  }
-  out.push_back(solver.time());
-  return out;
-}
-
-bool bit_identical(const std::vector<double>& a, const std::vector<double>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
 
 // Three squares in a row on a floor, under gravity, inelastic (e = 0) with friction, so that once

@@ -10,26 +10,9 @@
 namespace grit::rigid {
 namespace {
 
+using testing::bit_identical;
 using testing::kSteelDensity;
-
-// Every double of every body's pose and velocities, to compare bit for bit.
-std::vector<double> snapshot(const Solver& solver) {
-  std::vector<double> out;
-  for (BodyId b = 0; b < solver.body_count(); ++b) {
-    const Pose p = solver.pose(b);
-    out.insert(out.end(), p.position.data(), p.position.data() + 3);
-    out.insert(out.end(), p.orientation.coeffs().data(), p.orientation.coeffs().data() + 4);
-    const Eigen::Vector3d v = solver.linear_velocity(b), w = solver.angular_velocity(b);
-    out.insert(out.end(), v.data(), v.data() + 3);
-    out.insert(out.end(), w.data(), w.data() + 3);
-  }
-  out.push_back(solver.time());
-  return out;
-}
-
-bool bit_identical(const std::vector<double>& a, const std::vector<double>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
-}
+using testing::snapshot;
 
 std::unique_ptr<Solver> build(const std::string& backend, Motion motion) {
   auto solver = make_solver(backend, {motion, motion == Motion::planar ? Eigen::Vector3d(0, -9.81, 0) : Eigen::Vector3d(0, 0, -9.81)});

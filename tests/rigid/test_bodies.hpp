@@ -2,14 +2,35 @@
 // Shapes with closed-form mass properties, shared by the rigid tests.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cstring>
 #include <string>
 #include <vector>
 
 #include "rigid/shape.hpp"
+#include "rigid/solver.hpp"
 
 namespace grit::rigid::testing {
 
 inline constexpr double kSteelDensity = 7850.0;  // kg/m^3
+
+// Every double of every body's pose and velocities, to compare bit for bit.
+inline std::vector<double> snapshot(const Solver& solver) {
+  std::vector<double> out;
+  for (BodyId b = 0; b < solver.body_count(); ++b) {
+    const Pose p = solver.pose(b);
+    out.insert(out.end(), p.position.data(), p.position.data() + 3);
+    out.insert(out.end(), p.orientation.coeffs().data(), p.orientation.coeffs().data() + 4);
+    const Eigen::Vector3d v = solver.linear_velocity(b), w = solver.angular_velocity(b);
+    out.insert(out.end(), v.data(), v.data() + 3);
+    out.insert(out.end(), w.data(), w.data() + 3);
+  }
+  out.push_back(solver.time());
+  return out;
+}
+
+inline bool bit_identical(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
 
 // Axis-aligned box centred at `centre`, 12 outward-wound triangles.
 struct BoxMesh {
