@@ -23,12 +23,12 @@ double peak_rss_mib() {
   return static_cast<double>(u.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
 }
 
-sph::TargetModel bench_model(double dx, bool pair_cache) {
+sph::TargetModel bench_model(double dx, double smoothing_ratio, bool pair_cache) {
   sph::TargetModel m;
   m.numerics.pair_cache = pair_cache;
   m.material = sph::al6061_t6();
   m.numerics.particle_spacing = dx;
-  m.numerics.smoothing_ratio = 1.3;
+  m.numerics.smoothing_ratio = smoothing_ratio;
   m.effects.elasticity = m.effects.plasticity = m.effects.damage = true;
   m.effects.kernel_gradient_correction = true;
   m.effects.artificial_viscosity = true;
@@ -36,7 +36,7 @@ sph::TargetModel bench_model(double dx, bool pair_cache) {
 }
 
 template <int D>
-void bench_one(long target_size, int threads, int steps_requested, bool pair_cache, bool stages) {
+void bench_one(long target_size, int threads, int steps_requested, double smoothing_ratio, bool pair_cache, bool stages) {
   const double dx = 50e-6;
   const long side = std::lround(std::pow(static_cast<double>(target_size), 1.0 / D));
   const sph::Vec<D> hi = sph::Vec<D>::Constant(static_cast<double>(side) * dx);
@@ -50,7 +50,7 @@ void bench_one(long target_size, int threads, int steps_requested, bool pair_cac
     particles.velocity[i][D - 1] = -60.0 * x[D - 1];
   }
   omp_set_num_threads(threads);
-  sph::Target<D> target(bench_model(dx, pair_cache), std::move(particles));
+  sph::Target<D> target(bench_model(dx, smoothing_ratio, pair_cache), std::move(particles));
   const std::size_t n = target.particles().size();
   target.step();  // first step sizes every buffer
   int steps = steps_requested;
@@ -64,9 +64,9 @@ void bench_one(long target_size, int threads, int steps_requested, bool pair_cac
   const double seconds = omp_get_wtime() - t0;
   const double rate = static_cast<double>(n) * steps / seconds;
   const double neighbours = static_cast<double>(target.grid().pair_count()) / static_cast<double>(n);
-  std::printf("%dD %9zu particles %2d threads %5d steps  %6.1f neighbours  cache %-3s %7.3f M particle-steps/s  "
+  std::printf("%dD %9zu particles %2d threads %5d steps  h/dx %.2f %6.1f neighbours  cache %-3s %7.3f M particle-steps/s  "
               "%6.0f bytes/particle  peak RSS %7.1f MiB\n",
-              D, n, threads, steps, neighbours, pair_cache ? "on" : "off", rate / 1e6,
+              D, n, threads, steps, smoothing_ratio, neighbours, pair_cache ? "on" : "off", rate / 1e6,
               static_cast<double>(target.bytes()) / static_cast<double>(n), peak_rss_mib());
   if (stages) {
     const double total = target.timers().total_seconds();
@@ -80,15 +80,16 @@ void bench_one(long target_size, int threads, int steps_requested, bool pair_cac
 }  // namespace
 
 int run_bench_sph(const BenchOptions& o) {
-  std::printf("grit bench sph: Al6061-T6, Johnson-Cook + damage + KGC + artificial viscosity, h/dx = 1.3, "
+  std::printf("grit bench sph: Al6061-T6, Johnson-Cook + damage + KGC + artificial viscosity, "
               "cubic spline, clamped base\n");
   for (int d : o.dimensions)
-    for (long size : o.sizes)
-      for (int t : o.threads)
-        for (const std::string& cache : o.pair_cache) {
-          if (d == 2) bench_one<2>(size, t, o.steps, cache == "on", o.stages);
-          else bench_one<3>(size, t, o.steps, cache == "on", o.stages);
-        }
+    for (double ratio : o.smoothing_ratios)
+      for (long size : o.sizes)
+        for (int t : o.threads)
+          for (const std::string& cache : o.pair_cache) {
+            if (d == 2) bench_one<2>(size, t, o.steps, ratio, cache == "on", o.stages);
+            else bench_one<3>(size, t, o.steps, ratio, cache == "on", o.stages);
+          }
   return 0;
 }
 

@@ -67,6 +67,8 @@ int main(int argc, char** argv) {
   bench_sph->add_option("--pair-cache", bench.pair_cache, "numerics.pair_cache values to run (on, off)")
       ->check(CLI::IsMember({"on", "off"}));
   bench_sph->add_flag("--stages", bench.stages, "Print each stage's share of the step time");
+  bench_sph->add_option("--smoothing-ratio", bench.smoothing_ratios, "h/dx values to run (sets the neighbour count)")
+      ->check(CLI::Range(0.8, 3.0));
 
   grit::cli::AccuracyOptions accuracy;
   auto* bench_accuracy = bench_cmd->add_subcommand(

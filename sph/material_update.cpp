@@ -50,6 +50,13 @@ double temperature_of(const Particles<D>& p, std::size_t i, const Material& mate
 
 }  // namespace
 
+// A failed particle (damage 1) carries no tension: where continuity has dilated it below the
+// density at which its pressure vanishes, the extra volume is void between fragments, not
+// stretched metal, so its density is held at that zero-pressure density and its pressure is 0.
+// Without the hold a failed particle on an opening crack dilated to 1-4% of rho0 (docs/stability.md):
+// its volume m/rho, 25-100 times a particle's, dominated its neighbours' kernel sums, and its
+// sound speed collapsed the time step. Failed particles carry no deviatoric stress, so their
+// wave speed is the bulk one, without the shear term 4G/(3 rho).
 template <int D>
 void update_pressure(Particles<D>& p, const Material& material, bool strength) {
   const std::size_t n = p.size();
@@ -59,11 +66,13 @@ void update_pressure(Particles<D>& p, const Material& material, bool strength) {
       [&](const auto& eos) {
 #pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < n; ++i) {
-          const double rho = p.density[i], e = p.specific_internal_energy[i];
-          double pressure = eos.pressure(rho, e);
-          if (damage && p.damage[i] >= 1.0 && pressure < 0.0) pressure = 0.0;
-          p.pressure[i] = pressure;
-          p.sound_speed[i] = std::sqrt(eos.bulk_sound_speed_squared(rho, e) + shear_term / rho);
+          const double e = p.specific_internal_energy[i];
+          const bool failed = damage && p.damage[i] >= 1.0;
+          if (failed) p.density[i] = std::max(p.density[i], eos.zero_pressure_density(e));
+          const double rho = p.density[i];
+          const double pressure = eos.pressure(rho, e);
+          p.pressure[i] = failed ? std::max(pressure, 0.0) : pressure;
+          p.sound_speed[i] = std::sqrt(eos.bulk_sound_speed_squared(rho, e) + (failed ? 0.0 : shear_term / rho));
         }
       },
       material.eos);

@@ -8,7 +8,8 @@
 namespace grit::sph {
 
 // p and the sound speed (P-wave speed when the material has strength); failed particles carry no
-// tension (p >= 0).
+// tension (p >= 0): dilated, they are held at the zero-pressure density, and their wave speed is the
+// bulk one.
 template <int D>
 void update_pressure(Particles<D>& p, const Material& material, bool strength);
 

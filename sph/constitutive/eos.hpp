@@ -6,6 +6,7 @@
 //   std::visit([&](const auto& eos) { for (i...) p[i] = eos.pressure(rho[i], e[i]); }, model_eos);
 
 #include <algorithm>
+#include <cmath>
 #include <variant>
 
 namespace grit::sph {
@@ -22,6 +23,10 @@ struct LinearEos {
   [[nodiscard]] constexpr double bulk_sound_speed_squared(double /*density*/,
                                                           double /*specific_internal_energy*/) const noexcept {
     return bulk_modulus / reference_density;
+  }
+  // The density at which p = 0 [kg/m^3]: rho0, whatever the energy.
+  [[nodiscard]] constexpr double zero_pressure_density(double /*specific_internal_energy*/) const noexcept {
+    return reference_density;
   }
 
   void validate() const;
@@ -77,6 +82,20 @@ struct MieGruneisenEos {
                            gruneisen_gamma * specific_internal_energy;
     const double c2 = dp_drho + gruneisen_gamma * p / density;
     return std::max(c2, sound_speed_squared_floor_fraction * bulk_sound_speed * bulk_sound_speed);
+  }
+
+  // The density at which p = 0 at energy e [kg/m^3]: below rho0 when e > 0 (thermal pressure is
+  // balanced by expansion). On the expansion branch p = 0 is the quadratic
+  //   -Gamma0 a0/2 eta^2 + (a0 + Gamma0 rho0 e) eta + Gamma0 rho0 e = 0,
+  // whose root near eta = -Gamma0 e / C0^2 is taken in the cancellation-free form 2c / (-b - sqrt(b^2 - 4ac)).
+  // For e <= 0 it returns rho0 (there p(rho0, e) = Gamma0 rho0 e <= 0: a cold state, already tension-free at rho0).
+  [[nodiscard]] double zero_pressure_density(double specific_internal_energy) const noexcept {
+    if (!(specific_internal_energy > 0.0)) return reference_density;
+    const double a = -0.5 * gruneisen_gamma * a0();
+    const double b = a0() + gruneisen_gamma * reference_density * specific_internal_energy;
+    const double c = gruneisen_gamma * reference_density * specific_internal_energy;
+    const double eta = 2.0 * c / (-b - std::sqrt(b * b - 4.0 * a * c));
+    return reference_density * (1.0 + std::max(eta, -1.0));
   }
 
   void validate() const;

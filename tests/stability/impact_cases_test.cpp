@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "stability_case.hpp"
@@ -263,10 +264,23 @@ TEST(Stability, CloudOfFailedParticlesFliesFree) {
       "target.material={base=\"al6061_t6\", damage={D1=0.02, D2=0.0, D3=0.0, D4=0.0, D5=0.0}}",
       "impactor.0.theta_deg=45.0", "impactor.0.speed=300.0", "impactor.0.impact_angle_deg=30.0"};
   const auto sc = impact_scene(keys, v);
-  const CaseOutcome o = run_case<2>(sc, steps_for(full ? 16e-6 : 8e-6, sc.target.resolution), false);
+  // Debris is fragments of solid metal, not stretched metal: a failed particle is held at its
+  // zero-pressure density, rho0 (1 - Gamma0 e / C0^2) to first order, above 0.9 rho0 for any e under
+  // 1.3e6 J/kg (Al6061-T6 melts at about 1e6 J/kg above room temperature); one step's dilation after
+  // the hold is a fraction of a per cent. Before the hold, failed particles on an opening crack
+  // dilated to 0.01-0.07 rho0 and their 1/rho shear term collapsed the time step (docs/stability.md).
+  double lowest_failed_density = rho0;
+  const CaseOutcome o = run_case<2>(sc, steps_for(full ? 16e-6 : 8e-6, sc.target.resolution), false,
+                                    [&](const grit::coupling::World<2>& w) {
+                                      const auto& p = w.target().particles();
+                                      for (std::size_t i = 0; i < p.size(); ++i)
+                                        if (p.failed(i)) lowest_failed_density = std::min(lowest_failed_density, p.density[i]);
+                                    });
   print_extremes(o);
+  std::printf("  lowest density of a failed particle %.4g rho0\n", lowest_failed_density / rho0);
   expect_stable(o);
   EXPECT_GE(o.eroded_particles, 20u) << "the case must throw off a cloud of detached particles";
+  EXPECT_GT(lowest_failed_density, 0.9 * rho0);
 }
 
 }  // namespace

@@ -24,26 +24,21 @@ fs::path square_case() { return fs::path(GRIT_CASES_DIR) / "square_al6061_2d.tom
 fs::path rhombus_case() { return fs::path(GRIT_CASES_DIR) / "rhombus_copper_2d.toml"; }
 
 // Runs a case with overrides; few frames, positions only. Coarse (the CI variant): at twice the
-// case's spacing. With damage as written unless asked: before the MLS filter kept failed and intact
-// particles apart, damage ran away at dx = 200 um (the cascade, docs/validation.md section 1), so the
-// coarse checks left it out.
-enum class Damage { as_written, left_out };
-
-Summary run(const fs::path& scene, std::vector<std::string> overrides, bool coarse = !full,
-            Damage damage = Damage::as_written) {
+// case's spacing. Damage as written: since the MLS filter keeps failed and intact particles apart
+// (the cascade, docs/validation.md section 1) every check runs with it.
+Summary run(const fs::path& scene, std::vector<std::string> overrides, bool coarse = !full) {
   static int serial = 0;
   grit::cli::RunOptions o;
   o.scene = scene;
   o.out = fs::temp_directory_path() / ("grit-validation-" + std::to_string(::getpid()) + "-" + std::to_string(serial++));
   o.overrides = {"output.fields=[\"position\"]", "output.interval=50e-6"};
   if (coarse) o.overrides.push_back("target.resolution=200e-6");  // both cases are written at dx = 100 um
-  if (damage == Damage::left_out)
-    o.overrides.push_back("effects=[\"elasticity\", \"plasticity\", \"artificial_viscosity\", \"kgc\", \"mls\"]");
   o.overrides.insert(o.overrides.end(), overrides.begin(), overrides.end());
   const grit::cli::RunResult r = grit::cli::run_scene_result(o, true);
   fs::remove_all(o.out);
   EXPECT_EQ(r.exit_code, 0) << r.summary.failure;
-  EXPECT_TRUE(r.summary.end_reason == "end.after_contact" || r.summary.end_reason == "end.max_time")
+  EXPECT_TRUE(r.summary.end_reason == "end.after_contact" || r.summary.end_reason == "end.max_time" ||
+              r.summary.end_reason == "end.time")
       << r.summary.end_reason;
   std::string keys;
   for (const auto& k : overrides) keys += k + " ";
@@ -58,7 +53,7 @@ Summary run(const fs::path& scene, std::vector<std::string> overrides, bool coar
 double omega(const Summary& s) { return s.impactors[0].angular_velocity.z(); }
 
 TEST(SquareA1, CraterUnderTheEnergyBoundAndForwardRotation) {
-  const Summary s = run(square_case(), {}, false, Damage::as_written);  // the case as written, in both variants
+  const Summary s = run(square_case(), {}, false);  // the case as written, in both variants
   const auto& imp = s.impactors[0];
   const double kinetic = 0.5 * imp.mass * imp.speed * imp.speed;  // J/m: 233 for the case
   EXPECT_NEAR(kinetic, 0.5 * 7850.0 * 4.78e-3 * 4.78e-3 * 51.0 * 51.0, 1e-9);
@@ -126,11 +121,11 @@ TEST(SquareOblique, RotationSenseFollowsTheOrientation) {
 TEST(SquareA1, RotationScalesWithSpeed) {
   // Rigid-plastic dimensional analysis: omega a / V = f(theta, alpha, rho V^2 / sigma_y), and the
   // last group changes f only weakly (Dong et al. 2017: rotation is set mainly by theta and alpha).
-  // Over V = 30..80 m/s the sense stays, and omega a / V stays within a factor of 1.5. Without
-  // damage: written while the damage cascade (docs/validation.md section 1, since fixed) was open.
+  // Over V = 30..80 m/s the sense stays, and omega a / V stays within a factor of 1.5. With damage,
+  // read at 100 us (see KinematicsConvergeWithResolution).
   std::vector<double> scaled;
   for (const double v : {30.0, 51.0, 80.0}) {
-    const Summary s = run(square_case(), {"impactor.0.speed=" + std::to_string(v)}, false, Damage::left_out);
+    const Summary s = run(square_case(), {"impactor.0.speed=" + std::to_string(v), "end={time=100e-6}"}, false);
     EXPECT_LT(omega(s), 0.0) << v;
     scaled.push_back(omega(s) * 4.78e-3 / v);
   }
@@ -139,13 +134,16 @@ TEST(SquareA1, RotationScalesWithSpeed) {
 }
 
 TEST(SquareA1, KinematicsConvergeWithResolution) {
-  // dx = 125, 100, 62.5 um (each divides the 12 x 5 mm target): the change from the middle to the
-  // finest spacing must be smaller than from the coarsest to the middle, for the rebound velocity
-  // and omega (first-order convergence shrinks the change by the spacing ratio). Without damage:
-  // with it the case did not converge while the damage cascade was open (it appeared at 62.5 um).
+  // dx = 125, 100, 62.5 um (each divides the 12 x 5 mm target), with damage, all read at t = 100 us:
+  // the change from the middle to the finest spacing must be smaller than from the coarsest to the
+  // middle, for the rebound velocity and omega (first-order convergence shrinks the change by the
+  // spacing ratio). One end time for all: the main contact is over by about 60 us at every spacing,
+  // but a fragment riding on the square keeps touching it (and turning it by a few per cent) to
+  // 90-100 us, so runs ended by after_contact stop at different instants (16 810 steps at 62.5 um
+  // against 8700 at 100 um) and compare different states (docs/validation.md section 5).
   std::vector<Summary> runs;
   for (const char* dx : {"125e-6", "100e-6", "62.5e-6"})
-    runs.push_back(run(square_case(), {std::string("target.resolution=") + dx}, false, Damage::left_out));
+    runs.push_back(run(square_case(), {std::string("target.resolution=") + dx, "end={time=100e-6}"}, false));
   auto change = [&](int a, int b, auto quantity) { return std::abs(quantity(runs[b]) - quantity(runs[a])); };
   auto vx = [](const Summary& s) { return s.impactors[0].rebound_velocity.x(); };
   auto vy = [](const Summary& s) { return s.impactors[0].rebound_velocity.y(); };

@@ -113,4 +113,29 @@ TEST(Eos, VariantDispatchAndValidation) {
   EXPECT_THROW(bad.validate(), std::invalid_argument);
 }
 
+// The zero-pressure density holds a failed particle's density (sph/material_update.cpp): p must vanish
+// there. The root is correctly rounded to a few ulps of rho0, and dp/drho ~ C0^2, so |p| stays under
+// 1e-12 a0 (0.07 Pa); a wrong root is off by about C0^2 times its error (1e6 Pa and more).
+TEST(MieGruneisenEos, PressureVanishesAtTheZeroPressureDensity) {
+  const double a0 = kAluminium.a0();
+  double previous = kAluminium.reference_density;
+  for (const double e : {1e2, 1e4, 3e5, 1e6, 5e6}) {
+    const double rho = kAluminium.zero_pressure_density(e);
+    EXPECT_NEAR(kAluminium.pressure(rho, e), 0.0, 1e-12 * a0) << "e = " << e;
+    EXPECT_LT(rho, previous) << "hotter material balances its thermal pressure by more expansion, e = " << e;
+    previous = rho;
+  }
+  // Small x = Gamma0 e / C0^2 (0.0215 at 3e5 J/kg), from the quadratic:
+  //   eta = -x + (1 + Gamma0/2) x^2 - (1 + Gamma0/2)(1 + Gamma0) x^3 + ...
+  // The second-order term is 9.2e-4, the third 5.9e-5: 10 x^3 bounds what the expansion leaves out.
+  const double e = 3e5, x = kAluminium.gruneisen_gamma * e / (5240.0 * 5240.0);
+  const double second_order = -x + (1.0 + 0.5 * kAluminium.gruneisen_gamma) * x * x;
+  EXPECT_NEAR(kAluminium.zero_pressure_density(e) / 2700.0 - 1.0, second_order, 10.0 * x * x * x);
+  // Cold or cooled: rho0 (no expansion needed; p(rho0, e) = Gamma0 rho0 e <= 0).
+  EXPECT_EQ(kAluminium.zero_pressure_density(0.0), 2700.0);
+  EXPECT_EQ(kAluminium.zero_pressure_density(-1e4), 2700.0);
+  constexpr LinearEos linear_eos{.reference_density = 2700.0, .bulk_modulus = 70e9};
+  EXPECT_EQ(linear_eos.pressure(linear_eos.zero_pressure_density(1e6), 1e6), 0.0);
+}
+
 }  // namespace
