@@ -1,8 +1,10 @@
 // grit bench accuracy: what accuracy costs in time. Runs a ladder of settings on a case, each
 // changing one thing from the case as written, and compares each run with a converged reference
 // (the finest resolution with the accurate numerics): rebound velocity, angular velocity, crater
-// depth; records wall time, particle-steps per second and peak memory. Each run is a child process,
-// so its peak memory is its own (wait4). Figures, not pass/fail: docs/accuracy-cost.md.
+// depth of an impactor; or, where the only impactor is fixed (a Taylor bar on a wall), the target's
+// final length and end width. Records wall time, particle-steps per second and peak memory. Each run
+// is a child process, so its peak memory is its own (wait4). Figures, not pass/fail:
+// docs/accuracy-cost.md.
 #include <omp.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -13,6 +15,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <sstream>
 
 #include "cli/output/atomic_file.hpp"
@@ -31,9 +34,11 @@ struct Variant {
 
 struct Measured {
   bool ok = false;
+  bool bar = false;  // a target body on a fixed impactor: length and end width are the quantities
   std::string end_reason;
   Eigen::Vector3d rebound = Eigen::Vector3d::Zero();
   double omega_z = 0.0, crater_depth = 0.0, impact_speed = 0.0;
+  double length = 0.0, end_width = 0.0;  // m: along the target's end axis, and its end's width
   double wall = 0.0, particle_steps_per_second = 0.0, peak_mib = 0.0;
   long particles = 0, steps = 0;
 };
@@ -81,15 +86,21 @@ std::vector<Variant> ladder(const scene::Scene& sc) {
   const bool kgc = std::find(fx.begin(), fx.end(), "kernel_gradient_correction") != fx.end();
   const bool mls = std::find(fx.begin(), fx.end(), "mls_density") != fx.end();
   const bool stress = std::find(fx.begin(), fx.end(), "artificial_stress") != fx.end();
+  auto with = [&](const std::string& name) {
+    auto more = fx;
+    more.push_back(name);
+    return "effects=" + quote_list(more);
+  };
   if (kgc) v.push_back({"no KGC", "corrections", {"effects=" + quote_list(without(fx, "kernel_gradient_correction"))}});
+  else v.push_back({"KGC", "corrections", {with("kernel_gradient_correction")}});
   if (mls) {
     v.push_back({"no MLS", "corrections", {"effects=" + quote_list(without(fx, "mls_density"))}});
     v.push_back({"MLS every 5", "corrections", {"numerics.mls_interval=5"}});
     v.push_back({"MLS every 100", "corrections", {"numerics.mls_interval=100"}});
+  } else {
+    v.push_back({"MLS", "corrections", {with("mls_density")}});
   }
-  auto with_stress = fx;
-  with_stress.push_back("artificial_stress");
-  if (!stress) v.push_back({"artificial stress", "corrections", {"effects=" + quote_list(with_stress)}});
+  if (!stress) v.push_back({"artificial stress", "corrections", {with("artificial_stress")}});
   return v;
 }
 
@@ -133,6 +144,9 @@ Measured run_child(const AccuracyOptions& o, const std::vector<std::string>& ove
   m.particle_steps_per_second = s.wall_time > 0 ? static_cast<double>(s.particles) * static_cast<double>(s.steps) / s.wall_time : 0.0;
   if (s.impactors.empty()) throw std::runtime_error("bench accuracy: " + (dir / "summary.json").string() + " has no impactor");
   const ImpactorSummary& imp = s.impactors[0];
+  m.bar = imp.fixed;
+  m.length = s.extent.size()[s.extent.axis];
+  m.end_width = 2.0 * s.extent.end_radius;
   m.rebound = imp.rebound_velocity;
   m.impact_speed = imp.initial_velocity.norm();
   m.omega_z = imp.angular_velocity.z();
@@ -140,18 +154,27 @@ Measured run_child(const AccuracyOptions& o, const std::vector<std::string>& ove
   return m;
 }
 
+// NaN where a quantity does not apply (impact quantities of a bar, and the reverse).
 struct Errors {
-  double velocity, omega, depth, mean;
+  double velocity, omega, depth, length, width, mean;
 };
 
-// Relative errors against the reference: rebound velocity as a vector, over the impact speed (the
-// rebound speed itself can be small); omega_z and crater depth over the reference's own value.
+// Relative errors against the reference. An impact: rebound velocity as a vector, over the impact
+// speed (the rebound speed itself can be small); omega_z and crater depth over the reference's own
+// value. A bar: final length and end width over the reference's. The mean is over those that apply.
 Errors errors(const Measured& m, const Measured& ref) {
-  Errors e{};
-  e.velocity = (m.rebound - ref.rebound).norm() / ref.impact_speed;
-  e.omega = std::abs(m.omega_z - ref.omega_z) / std::abs(ref.omega_z);
-  e.depth = std::abs(m.crater_depth - ref.crater_depth) / ref.crater_depth;
-  e.mean = (e.velocity + e.omega + e.depth) / 3.0;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  Errors e{nan, nan, nan, nan, nan, nan};
+  if (ref.bar) {
+    e.length = std::abs(m.length - ref.length) / ref.length;
+    e.width = std::abs(m.end_width - ref.end_width) / ref.end_width;
+    e.mean = (e.length + e.width) / 2.0;
+  } else {
+    e.velocity = (m.rebound - ref.rebound).norm() / ref.impact_speed;
+    e.omega = std::abs(m.omega_z - ref.omega_z) / std::abs(ref.omega_z);
+    e.depth = std::abs(m.crater_depth - ref.crater_depth) / ref.crater_depth;
+    e.mean = (e.velocity + e.omega + e.depth) / 3.0;
+  }
   return e;
 }
 
@@ -179,19 +202,28 @@ int run_bench_accuracy(const AccuracyOptions& o) {
   std::printf("grit bench accuracy: %s (%s), %d thread(s)\n", o.scene.string().c_str(), sc.title.c_str(), threads);
   std::printf("reference: %s, numerics.preset=accurate\n", ref_dx.str().c_str());
   const Measured ref = run_child(o, ref_overrides, threads, o.out / "reference");
-  if (!ref.ok || !(ref.crater_depth > 0.0) || !(std::abs(ref.omega_z) > 0.0))
-    throw std::runtime_error("bench accuracy: the reference run failed or has no crater or rotation (see " +
+  const bool usable = ref.bar ? ref.length > 0.0 && ref.end_width > 0.0
+                              : ref.crater_depth > 0.0 && std::abs(ref.omega_z) > 0.0;
+  if (!ref.ok || !usable)
+    throw std::runtime_error(std::string("bench accuracy: the reference run failed or has no ") +
+                             (ref.bar ? "target extent" : "crater or rotation") + " (see " +
                              (o.out / "reference").string() + ")");
-  std::printf("  %ld particles, %ld steps, %.1f s, %.3g Mparticle-steps/s, %.0f MiB: rebound (%.4g, %.4g) m/s, "
-              "omega_z %.5g rad/s, crater %.4g um\n",
-              ref.particles, ref.steps, ref.wall, ref.particle_steps_per_second / 1e6, ref.peak_mib, ref.rebound.x(),
-              ref.rebound.y(), ref.omega_z, ref.crater_depth * 1e6);
+  if (ref.bar)
+    std::printf("  %ld particles, %ld steps, %.1f s, %.3g Mparticle-steps/s, %.0f MiB: length %.5g mm, end width %.5g mm\n",
+                ref.particles, ref.steps, ref.wall, ref.particle_steps_per_second / 1e6, ref.peak_mib, ref.length * 1e3,
+                ref.end_width * 1e3);
+  else
+    std::printf("  %ld particles, %ld steps, %.1f s, %.3g Mparticle-steps/s, %.0f MiB: rebound (%.4g, %.4g) m/s, "
+                "omega_z %.5g rad/s, crater %.4g um\n",
+                ref.particles, ref.steps, ref.wall, ref.particle_steps_per_second / 1e6, ref.peak_mib, ref.rebound.x(),
+                ref.rebound.y(), ref.omega_z, ref.crater_depth * 1e6);
 
   std::ostringstream csv;
   csv << "# grit bench accuracy: " << o.scene.string() << ", reference " << ref_dx.str()
       << " with numerics.preset=accurate\n";
   csv << "variant,group,overrides,threads,particles,steps,wall_s,particle_steps_per_s,peak_mib,end_reason,"
-         "rebound_x_m_s,rebound_y_m_s,omega_z_rad_s,crater_depth_m,error_velocity,error_omega,error_depth,error_mean\n";
+         "rebound_x_m_s,rebound_y_m_s,omega_z_rad_s,crater_depth_m,length_m,end_width_m,error_velocity,error_omega,"
+         "error_depth,error_length,error_width,error_mean\n";
   auto row = [&](const std::string& name, const std::string& group, const std::vector<std::string>& ov, int t,
                  const Measured& m) {
     const Errors e = errors(m, ref);
@@ -200,15 +232,20 @@ int run_bench_accuracy(const AccuracyOptions& o) {
     for (char& c : joined)
       if (c == '"' || c == ',') c = c == '"' ? '\'' : ';';
     char line[1024];
-    std::snprintf(line, sizeof line, "%s,%s,%s,%d,%ld,%ld,%.4g,%.5g,%.1f,%s,%.9g,%.9g,%.9g,%.9g,%.5g,%.5g,%.5g,%.5g\n",
+    std::snprintf(line, sizeof line,
+                  "%s,%s,%s,%d,%ld,%ld,%.4g,%.5g,%.1f,%s,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.5g,%.5g,%.5g,%.5g,%.5g,%.5g\n",
                   name.c_str(), group.c_str(), joined.c_str(), t, m.particles, m.steps, m.wall,
                   m.particle_steps_per_second, m.peak_mib, m.end_reason.c_str(), m.rebound.x(), m.rebound.y(),
-                  m.omega_z, m.crater_depth, e.velocity, e.omega, e.depth, e.mean);
+                  m.omega_z, m.crater_depth, m.length, m.end_width, e.velocity, e.omega, e.depth, e.length, e.width,
+                  e.mean);
     csv << line;
-    std::printf("%-24s %8ld particles %7ld steps %8.1f s %6.3g M/s %6.0f MiB | error v %6.2f%%  omega %6.2f%%  depth "
-                "%6.2f%%  mean %6.2f%%%s\n",
-                name.c_str(), m.particles, m.steps, m.wall, m.particle_steps_per_second / 1e6, m.peak_mib,
-                100 * e.velocity, 100 * e.omega, 100 * e.depth, 100 * e.mean, m.ok ? "" : "  (run failed)");
+    std::printf("%-24s %8ld particles %7ld steps %8.1f s %6.3g M/s %6.0f MiB | ", name.c_str(), m.particles, m.steps,
+                m.wall, m.particle_steps_per_second / 1e6, m.peak_mib);
+    if (ref.bar)
+      std::printf("error length %6.2f%%  width %6.2f%%", 100 * e.length, 100 * e.width);
+    else
+      std::printf("error v %6.2f%%  omega %6.2f%%  depth %6.2f%%", 100 * e.velocity, 100 * e.omega, 100 * e.depth);
+    std::printf("  mean %6.2f%%%s\n", 100 * e.mean, m.ok ? "" : "  (run failed)");
     std::fflush(stdout);
   };
   row("reference", "reference", ref_overrides, threads, ref);

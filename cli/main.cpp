@@ -68,7 +68,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"on", "off"}));
   bench_sph->add_flag("--stages", bench.stages, "Print each stage's share of the step time");
   bench_sph->add_option("--smoothing-ratio", bench.smoothing_ratios, "h/dx values to run (sets the neighbour count)")
-      ->check(CLI::Range(0.8, 3.0));
+      ->check(CLI::Range(1.0, 2.0));  // numerics.smoothing_ratio's range
 
   grit::cli::AccuracyOptions accuracy;
   auto* bench_accuracy = bench_cmd->add_subcommand(

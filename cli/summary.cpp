@@ -224,7 +224,9 @@ Summary parse_summary(std::string_view json, const std::string& origin) {
       ImpactorSummary m;
       m.name = i.string("name");
       m.shape_file = i.string("shape");
+      if (i.find("fixed")) m.fixed = i.boolean("fixed");
       m.mass = i.number("mass_kg");
+      if (m.fixed && std::isnan(m.mass)) m.mass = std::numeric_limits<double>::infinity();  // written as null
       m.speed = i.number("speed");
       m.impact_angle_deg = i.number("impact_angle_deg");
       m.theta_deg = i.number("theta_deg");
@@ -243,6 +245,19 @@ Summary parse_summary(std::string_view json, const std::string& origin) {
     if (crater.find("area_m2")) s.crater.area = crater.number("area_m2");
     s.eroded_mass = j.number("eroded_mass");
     s.eroded_particles = static_cast<std::size_t>(j.whole_number("eroded_particles", size_max));
+    if (j.find("target_extent")) {
+      const output::JsonMembers x = j.object("target_extent");
+      s.extent.particles = static_cast<std::size_t>(x.whole_number("particles", size_max));
+      s.extent.lower = vector3(x, "lower_m");
+      s.extent.upper = vector3(x, "upper_m");
+      const std::string axis = x.string("end_axis"), end = x.string("end");
+      if (axis != "x" && axis != "y" && axis != "z") x.fail(x.full("end_axis"), "expected \"x\", \"y\" or \"z\"", x.get("end_axis"));
+      if (end != "upper" && end != "lower") x.fail(x.full("end"), "expected \"upper\" or \"lower\"", x.get("end"));
+      s.extent.axis = axis[0] - 'x';
+      s.extent.upper_end = end == "upper";
+      s.extent.band = x.number("end_band_m");
+      s.extent.end_radius = x.number("end_radius_m");
+    }
     const output::JsonMembers e = j.object("energy");
     coupling::EnergyBudget& b = s.energy;
     b.initial_total = e.number("initial_total");

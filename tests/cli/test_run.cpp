@@ -160,6 +160,17 @@ TEST(GritRun, BodiesOnAFixedWallWriteTheirOutlineAndMotion) {
   EXPECT_EQ(member(summary, "end"), "\"lower\"");
   EXPECT_NE(member(summary, "end_width_m"), "");
   EXPECT_NE(summary.find("\"target_bodies\""), std::string::npos);
+  // The one summary reader gives back what the run reported (grit bench accuracy measures bars so).
+  const grit::cli::Summary back = grit::cli::read_summary(o.out / "summary.json");
+  EXPECT_TRUE(back.impactors[0].fixed);
+  EXPECT_TRUE(std::isinf(back.impactors[0].mass));
+  EXPECT_EQ(back.extent.particles, r.summary.extent.particles);
+  EXPECT_EQ(back.extent.axis, 1);
+  EXPECT_FALSE(back.extent.upper_end);
+  EXPECT_EQ(back.extent.lower, r.summary.extent.lower);  // numbers round-trip exactly (test_json)
+  EXPECT_EQ(back.extent.upper, r.summary.extent.upper);
+  EXPECT_EQ(back.extent.band, r.summary.extent.band);
+  EXPECT_EQ(back.extent.end_radius, r.summary.extent.end_radius);
   fs::remove_all(o.out);
 }
 
