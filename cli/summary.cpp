@@ -132,6 +132,7 @@ void write_summary(const std::filesystem::path& path, const Summary& s) {
   j.key("crater").begin_object();
   j.member("depth_m", s.crater.depth).member("length_m", s.crater.length).member("lip_height_m", s.crater.lip_height);
   j.member("area_m2", s.crater.area);
+  if (s.dimension == 3) j.member("volume_m3", s.crater.volume);
   j.end_object();
   j.member("eroded_mass", s.eroded_mass).member("eroded_mass_unit", s.dimension == 2 ? "kg/m" : "kg");
   j.member("eroded_particles", s.eroded_particles);
@@ -243,6 +244,7 @@ Summary parse_summary(std::string_view json, const std::string& origin) {
     s.crater.length = crater.number("length_m");
     s.crater.lip_height = crater.number("lip_height_m");
     if (crater.find("area_m2")) s.crater.area = crater.number("area_m2");
+    s.crater.volume = crater.find("volume_m3") ? crater.number("volume_m3") : s.crater.area;  // 2D: per metre
     s.eroded_mass = j.number("eroded_mass");
     s.eroded_particles = static_cast<std::size_t>(j.whole_number("eroded_particles", size_max));
     if (j.find("target_extent")) {

@@ -124,11 +124,13 @@ CraterProfile crater_profile(const Particles<D>& p, const std::vector<bool>& att
     c.surface[bx] = std::isnan(c.surface[bx]) ? y : std::min(c.surface[bx], y);
     c.depth = std::max(c.depth, top - y);
     c.lip_height = std::max(c.lip_height, y - top);
+    if (D == 3 && y < top) c.volume += (top - y) * bin_width * bin_width;
     if (y < top - 0.25 * bin_width) below[bx] = true;
   }
   c.length = static_cast<double>(std::count(below.begin(), below.end(), true)) * bin_width;
   for (const double y : c.surface)
     if (!std::isnan(y) && y < top) c.area += (top - y) * bin_width;
+  if (D == 2) c.volume = c.area;
   return c;
 }
 

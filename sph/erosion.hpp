@@ -22,6 +22,9 @@ struct CraterProfile {
   // m^2, the crater's cross-section: the sum over bins of the sink below the original surface times
   // the bin width (in 3D the deepest section's). Per metre of thickness in 2D it is the crater volume.
   double area = 0.0;
+  // m^3 in 3D: the sum over (x, z) columns of the sink below the original surface times the column's
+  // area, for the energy bound on the crater volume; in 2D it equals `area` (per metre of thickness).
+  double volume = 0.0;
 };
 
 struct Erosion {

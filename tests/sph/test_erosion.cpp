@@ -58,6 +58,7 @@ TEST(Crater, ProfileDepthLengthAndLip) {
   EXPECT_NEAR(c.lip_height, dx, 1e-12);
   EXPECT_NEAR(c.original_surface, -0.5 * dx, 1e-12);
   EXPECT_NEAR(c.area, 3 * dx * 2 * dx, 1e-18);  // three bins, each sunk 2 dx; the lip adds nothing
+  EXPECT_EQ(c.volume, c.area);                   // 2D: the volume per metre of thickness
 }
 
 // In 3D a pit narrower than the target is found in its own columns, not hidden by the untouched
@@ -74,6 +75,7 @@ TEST(Crater, NarrowPitIn3D) {
   EXPECT_NEAR(c.depth, 3 * dx, 1e-12);
   EXPECT_NEAR(c.length, 2 * dx, 1e-12);
   EXPECT_NEAR(c.area, 2 * dx * 3 * dx, 1e-18);  // the deepest section: two bins sunk 3 dx
+  EXPECT_NEAR(c.volume, 2 * 2 * dx * dx * 3 * dx, 1e-24);  // 2 x 2 columns, each sunk 3 dx
 }
 
 // A free target of two bodies (nothing clamped): each body's largest cluster is bulk, so two

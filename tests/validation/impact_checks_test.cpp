@@ -22,6 +22,7 @@ constexpr bool full = GRIT_VALIDATION_FULL != 0;
 
 fs::path square_case() { return fs::path(GRIT_CASES_DIR) / "square_al6061_2d.toml"; }
 fs::path rhombus_case() { return fs::path(GRIT_CASES_DIR) / "rhombus_copper_2d.toml"; }
+fs::path grain_3d_case() { return fs::path(GRIT_CASES_DIR) / "grain_al6061_3d.toml"; }
 
 // Runs a case with overrides; few frames, positions only. Coarse (the CI variant): at twice the
 // case's spacing. Damage as written: since the MLS filter keeps failed and intact particles apart
@@ -151,6 +152,20 @@ TEST(SquareA1, KinematicsConvergeWithResolution) {
   EXPECT_LT(std::hypot(change(1, 2, vx), change(1, 2, vy)), std::hypot(change(0, 1, vx), change(0, 1, vy)));
 }
 #endif
+
+// The 3D grain as written (it is coarse already, dx = 200 um, in both variants): the 3D form of the
+// energy bound, crater volume <= E / A (displacing a volume plastically takes at least A per unit
+// volume), and a rebound.
+TEST(Grain3D, CraterVolumeUnderTheEnergyBound) {
+  const Summary s = run(grain_3d_case(), {}, false);
+  const auto& imp = s.impactors[0];
+  const double kinetic = 0.5 * imp.mass * imp.speed * imp.speed;  // J: 0.057 for the case
+  EXPECT_NEAR(kinetic, s.energy.initial_total, 1e-12 * kinetic);  // no initial spin, target at rest
+  EXPECT_GT(s.energy.plastic_work, 0.0);
+  EXPECT_GT(s.crater.volume, 0.0);
+  EXPECT_LT(s.crater.volume, kinetic / 324e6);
+  EXPECT_GT(imp.rebound_velocity.y(), 0.0) << "it rebounds";
+}
 
 TEST(RhombusCopper, CutsAndRebounds) {
   const Summary s = run(rhombus_case(), {});
