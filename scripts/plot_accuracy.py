@@ -10,6 +10,7 @@ that mean error marks where differences from the reference are within its own un
 """
 import argparse
 import csv
+import math
 import os
 import sys
 
@@ -54,7 +55,7 @@ def main():
             return float(r.get(k) or "nan")
         except ValueError:
             return float("nan")
-    bar = number(rows[0], "error_length") == number(rows[0], "error_length")  # not NaN
+    bar = not math.isnan(number(rows[0], "error_length"))
     errs = ([("error_length", "error length"), ("error_width", "error width")] if bar else
             [("error_velocity", "error v"), ("error_omega", "error omega"), ("error_depth", "error depth")])
     table = ["| variant | group | particles | steps | wall (s) | M particle-steps/s | peak MiB | " +
