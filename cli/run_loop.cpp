@@ -6,6 +6,7 @@
 #include <type_traits>
 
 #include "cli/output/pack.hpp"
+#include "rigid/body_kinematics.hpp"
 #include "coupling/stability_monitor.hpp"
 
 namespace grit::cli {
@@ -118,6 +119,8 @@ void write_sample(output::Recorder& rec, const coupling::World<D>& world, const 
     put("angular_velocity", world.angular_velocity(k), "rad/s");
     put("force", world.contact().loads()[k].force, D == 2 ? "N/m" : "N");
     put("torque", world.contact().loads()[k].torque, D == 2 ? "N m/m" : "N m");
+    rec.append_series(base + "kinetic_energy", world.fixed(k) ? 0.0 : rigid::kinetic_energy(world.solver(), world.body(k)),
+                      D == 2 ? "J/m" : "J");
     const Eigen::Vector4d q(pose.orientation.w(), pose.orientation.x(), pose.orientation.y(), pose.orientation.z());
     rec.append_series(base + "orientation", std::span<const double>(q.data(), 4), "1 (w, x, y, z)");
   }
@@ -135,6 +138,16 @@ void write_sample(output::Recorder& rec, const coupling::World<D>& world, const 
   rec.append_series("energy/gravity_work", e.gravity_work, J);
   rec.append_series("energy/collision_loss", e.collision_loss, J);
   rec.append_series("energy/balance_error", e.balance_error(), J);
+  const sph::TargetEnergy& t = e.target;
+  rec.append_series("energy/volumetric_work", t.volumetric_work, J);
+  rec.append_series("energy/deviatoric_work", t.deviatoric_work, J);
+  rec.append_series("energy/elastic_deviatoric", t.elastic_deviatoric, J);
+  rec.append_series("energy/fracture_energy", t.fracture_energy, J);
+  rec.append_series("energy/viscous_heat", t.viscous_heat, J);
+  rec.append_series("energy/artificial_stress_work", t.artificial_stress_work, J);
+  rec.append_series("energy/xsph_work", t.xsph_work, J);
+  rec.append_series("energy/constitutive_residual", t.constitutive_residual(), J);
+  rec.append_series("energy/numerical_dissipation", e.numerical_dissipation(), J);
   rec.append_series("contact/pairs", static_cast<double>(world.contact().pairs().size()), "1");
   rec.append_series("contact/deepest_penetration", world.contact().deepest_penetration(), "m");
   rec.append_series("time_step", world.last_time_step(), "s");

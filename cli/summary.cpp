@@ -13,6 +13,7 @@
 #include "cli/output/json_members.hpp"
 #include "cli/output/json_reader.hpp"
 #include "cli/output/json_writer.hpp"
+#include "rigid/body_kinematics.hpp"
 
 namespace grit::cli {
 
@@ -54,6 +55,7 @@ Summary summarise(const scene::Scene& sc, const coupling::World<D>& world,
     m.impact_angle_deg = spec.impact_angle_deg.value_or(nan);
     m.theta_deg = spec.theta_deg.value_or(nan);
     m.mass = world.mass(k);
+    m.kinetic_energy = m.fixed ? 0.0 : rigid::kinetic_energy(world.solver(), world.body(k));
     m.shape_file = spec.shape_file.string();
     s.impactors.push_back(m);
   }
@@ -126,7 +128,7 @@ void write_summary(const std::filesystem::path& path, const Summary& s) {
     vector3(j, "rebound_velocity", m.rebound_velocity);
     vector3(j, "angular_velocity", m.angular_velocity);
     j.member("rebound_speed", m.rebound_speed).member("rebound_angle_deg", m.rebound_angle_deg);
-    j.member("restitution", m.restitution).end_object();
+    j.member("restitution", m.restitution).member("kinetic_energy", m.kinetic_energy).end_object();
   }
   j.end_array();
   j.key("crater").begin_object();
@@ -167,6 +169,17 @@ void write_summary(const std::filesystem::path& path, const Summary& s) {
   j.member("friction_loss", e.friction_loss).member("gravity_work", e.gravity_work);
   j.member("collision_loss", e.collision_loss);
   j.member("balance_error", e.balance_error()).member("contact_error", e.contact_error());
+  const sph::TargetEnergy& t = e.target;
+  j.key("target").begin_object();
+  j.member("kinetic", t.kinetic).member("internal", t.internal);
+  j.member("volumetric_work", t.volumetric_work).member("deviatoric_work", t.deviatoric_work);
+  j.member("elastic_deviatoric", t.elastic_deviatoric).member("plastic_work", t.plastic_work);
+  j.member("fracture_energy", t.fracture_energy).member("viscous_heat", t.viscous_heat);
+  j.member("artificial_stress_work", t.artificial_stress_work).member("xsph_work", t.xsph_work);
+  j.member("constitutive_residual", t.constitutive_residual()).member("booking_error", t.booking_error());
+  j.end_object();
+  j.member("numerical_dissipation", e.numerical_dissipation());
+  j.member("numerical_dissipation_fraction", e.initial_total > 0.0 ? e.numerical_dissipation() / e.initial_total : 0.0);
   j.end_object();
   j.key("time_per_stage_s").begin_object();
   for (const auto& [name, seconds] : s.stage_seconds) j.member(name, seconds);
@@ -237,6 +250,7 @@ Summary parse_summary(std::string_view json, const std::string& origin) {
       m.rebound_speed = i.number("rebound_speed");
       m.rebound_angle_deg = i.number("rebound_angle_deg");
       m.restitution = i.number("restitution");
+      if (i.find("kinetic_energy")) m.kinetic_energy = i.number("kinetic_energy");  // absent before the ledger
       s.impactors.push_back(m);
     }
     const output::JsonMembers crater = j.object("crater");
@@ -274,6 +288,22 @@ Summary parse_summary(std::string_view json, const std::string& origin) {
     b.friction_loss = e.number("friction_loss");
     b.gravity_work = e.number("gravity_work");
     if (e.find("collision_loss")) b.collision_loss = e.number("collision_loss");  // absent before collisions
+    if (e.find("target")) {  // absent before the energy ledger
+      const output::JsonMembers t = e.object("target");
+      sph::TargetEnergy& l = b.target;
+      l.kinetic = t.number("kinetic");
+      l.internal = t.number("internal");
+      l.volumetric_work = t.number("volumetric_work");
+      l.deviatoric_work = t.number("deviatoric_work");
+      l.elastic_deviatoric = t.number("elastic_deviatoric");
+      l.plastic_work = t.number("plastic_work");
+      l.fracture_energy = t.number("fracture_energy");
+      l.viscous_heat = t.number("viscous_heat");
+      l.artificial_stress_work = t.number("artificial_stress_work");
+      l.xsph_work = t.number("xsph_work");
+    } else {
+      b.target.kinetic = b.target_kinetic, b.target.internal = b.target_internal, b.target.plastic_work = b.plastic_work;
+    }
     const output::JsonMembers stages = j.object("time_per_stage_s");
     for (const std::string& stage : j.get("time_per_stage_s").keys()) s.stage_seconds.emplace_back(stage, stages.number(stage));
     if (j.find("sequence")) {
@@ -338,6 +368,16 @@ void print_summary(std::ostream& out, const Summary& s) {
       << e.target_internal << " (plastic " << e.plastic_work << ")";
   if (e.collision_loss != 0.0) out << ", rigid collisions " << e.collision_loss;
   out << ", balance error " << e.balance_error() << "\n";
+  const sph::TargetEnergy& t = e.target;
+  out << "  ledger: pressure work " << t.volumetric_work << ", elastic " << t.elastic_deviatoric << ", plastic "
+      << t.plastic_work;
+  if (t.fracture_energy != 0.0) out << ", fracture " << t.fracture_energy;
+  out << "; numerical: viscosity " << t.viscous_heat;
+  if (t.artificial_stress_work != 0.0) out << ", artificial stress " << t.artificial_stress_work;
+  if (t.xsph_work != 0.0) out << ", xsph " << -t.xsph_work;
+  out << ", contact damping " << e.damping_loss << ", constitutive residual " << t.constitutive_residual() << " = "
+      << (e.initial_total > 0.0 ? 100.0 * e.numerical_dissipation() / e.initial_total : 0.0)
+      << "% of the initial energy\n";
 }
 
 }  // namespace grit::cli

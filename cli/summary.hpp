@@ -21,6 +21,7 @@ struct ImpactorSummary {
   double rebound_speed = 0.0;      // m/s
   double rebound_angle_deg = 0.0;  // from the surface (+x), counter-clockwise: > 90 means backwards
   double restitution = 0.0;        // |V_r| / |V|
+  double kinetic_energy = 0.0;     // J (J/m in 2D), translational plus rotational, at the end
   // The scene's inputs, as given (NaN when the scene used the other form: pose and velocity).
   double speed = 0.0, impact_angle_deg = 0.0, theta_deg = 0.0;  // m/s, deg, deg
   double mass = 0.0;  // kg (kg/m in 2D); infinite for a fixed impactor

@@ -19,6 +19,8 @@ void StabilityLimits::validate() const {
     fail("max_density_ratio = " + std::to_string(max_density_ratio) + ": accepted 1 < max (finite)");
   if (!(max_energy_growth > 0.0 && std::isfinite(max_energy_growth)))
     fail("max_energy_growth = " + std::to_string(max_energy_growth) + ": accepted > 0 (finite)");
+  if (!(max_unpaid_work > 0.0 && std::isfinite(max_unpaid_work)))
+    fail("max_unpaid_work = " + std::to_string(max_unpaid_work) + ": accepted > 0 (finite)");
   if (!(min_time_step_ratio > 0.0 && min_time_step_ratio < 1.0))
     fail("min_time_step_ratio = " + std::to_string(min_time_step_ratio) + ": accepted 0 < ratio < 1");
   if (!(max_penetration_ratio > 0.0 && std::isfinite(max_penetration_ratio)))
@@ -36,6 +38,9 @@ std::string StabilityViolation::message() const {
   if (particle >= 0) m << ", particle " << particle << " at (" << position.transpose() << ") m";
   if (quantity == "energy growth") m << " (of the initial energy plus the work of gravity: some force is creating energy)";
   if (quantity == "penetration") m << " (of dx, inside an impactor)";
+  if (quantity == "unpaid work")
+    m << " (of the initial energy plus the work of gravity: plastic work and stored energy that the deviatoric "
+         "work did not pay for; the particle is the one with the largest deficit)";
   if (!cause.empty()) m << "; set by " << cause;
   return m.str();
 }
@@ -141,6 +146,25 @@ std::optional<StabilityViolation> StabilityMonitor<D>::check(const World<D>& wor
       extremes_.max_energy_growth = std::max(extremes_.max_energy_growth, growth);
       if (growth > limits_.max_energy_growth) {
         v.quantity = "energy growth", v.value = growth, v.bound = limits_.max_energy_growth;
+        return v;
+      }
+      const double unpaid = std::max(0.0, -e.target.constitutive_residual()) / scale;
+      extremes_.max_unpaid_work = std::max(extremes_.max_unpaid_work, unpaid);
+      if (unpaid > limits_.max_unpaid_work) {
+        v.quantity = "unpaid work", v.value = unpaid, v.bound = limits_.max_unpaid_work;
+        // The particle whose booked deviatoric work falls furthest short of what it holds and dissipated.
+        const double G = world.target().model().material.elastic.shear_modulus();
+        double worst = 0.0;
+        std::size_t at = n;
+        for (std::size_t i = 0; i < n && !p.deviatoric_work.empty(); ++i) {
+          double ss = p.failed(i) ? 0.0 : p.deviatoric_stress[i].squaredNorm();
+          if constexpr (D == 2) ss += p.failed(i) ? 0.0 : p.stress_zz[i] * p.stress_zz[i];
+          const double held = ss / (4.0 * G * p.density[i]) + (p.plastic_work.empty() ? 0.0 : p.plastic_work[i]) +
+                              (p.fracture_energy.empty() ? 0.0 : p.fracture_energy[i]);
+          const double deficit = p.mass[i] * (held - p.deviatoric_work[i]);
+          if (deficit > worst) worst = deficit, at = i;
+        }
+        if (at < n) at_particle(at);
         return v;
       }
     }

@@ -10,6 +10,10 @@
 //   energy growth    total energy (kinetic, internal, stored in contact springs, plus what rigid
 //                    collisions dissipated) may not rise above its initial value plus the work of
 //                    gravity by more than a fraction of that sum: every other term only dissipates;
+//   unpaid work      the deviatoric work the energy equation booked pays for the plastic work, the
+//                    stored elastic energy and the energy released at failure, up to a fraction of
+//                    the initial energy plus the work of gravity (sph/energy_ledger.hpp): a deficit
+//                    is plastic work no energy paid for, a thermodynamically inconsistent scheme;
 //   time step        dt at least a fraction of the first step's: a collapsing dt is the symptom of
 //                    an accelerating instability long before it overflows;
 //   penetration      no particle deeper inside an impactor than a fraction of dx.
@@ -26,6 +30,7 @@ struct StabilityLimits {
   double min_density_ratio = 0.5;
   double max_density_ratio = 2.0;
   double max_energy_growth = 0.05;     // of the initial energy plus the work of gravity
+  double max_unpaid_work = 0.02;       // of the same
   double min_time_step_ratio = 1e-3;   // of the first step's dt
   double max_penetration_ratio = 1.0;  // of dx
   long energy_interval = 10;           // steps between energy checks (each sums every particle)
@@ -34,7 +39,7 @@ struct StabilityLimits {
 };
 
 struct StabilityViolation {
-  std::string quantity;  // "density ratio", "energy growth", "time step", "penetration"
+  std::string quantity;  // "density ratio", "energy growth", "unpaid work", "time step", "penetration"
   long step = 0;
   double time = 0.0;           // s
   long particle = -1;          // particle id, -1 when the quantity is global
@@ -48,6 +53,7 @@ struct StabilityViolation {
 struct StabilityExtremes {
   double min_density_ratio = 1.0, max_density_ratio = 1.0;
   double max_energy_growth = 0.0;
+  double max_unpaid_work = 0.0;
   double min_time_step_ratio = 1.0;
   double max_penetration_ratio = 0.0;
   long steps_checked = 0;

@@ -209,8 +209,9 @@ double World<D>::step() {
 }
 
 namespace {
-constexpr std::uint64_t state_magic = 0x3244574954495247ull;  // "GRITWD2" little-endian, version 2
+constexpr std::uint64_t state_magic = 0x3344574954495247ull;  // "GRITWD3" little-endian, version 3
 constexpr std::uint64_t state_magic_v1 = 0x3144574954495247ull;  // before EnergyBudget::collision_loss
+constexpr std::uint64_t state_magic_v2 = 0x3244574954495247ull;  // before the energy ledger
 }
 
 template <int D>
@@ -235,6 +236,9 @@ void World<D>::restore_state(std::span<const std::uint8_t> bytes) {
   if (magic == state_magic_v1)
     throw std::runtime_error("checkpoint: a world state of an older grit (version 1, before rigid collisions): "
                              "rerun from the start");
+  if (magic == state_magic_v2)
+    throw std::runtime_error("checkpoint: a world state of an older grit (version 2, before the energy ledger): "
+                             "rerun from the start");
   if (magic != state_magic) throw std::runtime_error("checkpoint: not a grit world state");
   if (in.value<std::uint32_t>() != D) throw std::runtime_error("checkpoint: saved from a world of another dimension");
   target_.restore_state(in);
@@ -257,9 +261,10 @@ EnergyBudget World<D>::energy() const {
     e.impactor_translational += rigid::translational_kinetic_energy(*solver_, bodies_[k]);
     e.impactor_rotational += rigid::rotational_kinetic_energy(*solver_, bodies_[k]);
   }
-  e.target_kinetic = target_.kinetic_energy();
-  e.target_internal = target_.internal_energy();
-  e.plastic_work = target_.plastic_work();
+  e.target = target_.energy();
+  e.target_kinetic = e.target.kinetic;
+  e.target_internal = e.target.internal;
+  e.plastic_work = e.target.plastic_work;
   e.contact_spring = contact_.spring_energy();
   e.gravity_work += target_.gravity_work();
   return e;

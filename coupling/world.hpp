@@ -71,12 +71,22 @@ struct EnergyBudget {
   // and no friction (to rounding); < 0 would mean the collisions created energy.
   double collision_loss = 0.0;
   double initial_total = 0.0;
+  // The target's ledger, term by term (sph/energy_ledger.hpp); target_kinetic, target_internal and
+  // plastic_work above are three of its lines.
+  sph::TargetEnergy target;
 
   double mechanical() const { return impactor_translational + impactor_rotational + target_kinetic + target_internal; }
   // Zero up to the rigid integrators' rotational error: everything else is exact bookkeeping.
   double balance_error() const { return mechanical() - initial_total - contact_work - gravity_work + collision_loss; }
   // Zero up to the time-integration error of the penalty springs.
   double contact_error() const { return contact_work + contact_spring + damping_loss + friction_loss; }
+  // Every numerical term that took energy from the physics: artificial viscosity and stress, the
+  // contact's damping, the XSPH motion correction, and the constitutive update's residual (deviatoric
+  // work that is neither stored, dissipated plastically nor released at failure).
+  double numerical_dissipation() const {
+    return target.viscous_heat + target.artificial_stress_work - target.xsph_work + damping_loss +
+           target.constitutive_residual();
+  }
 };
 
 template <int D>

@@ -11,6 +11,7 @@ add_library(grit_sph STATIC
   target.cpp
   target_body.cpp
   target_extent.cpp
-  time_step.cpp)
+  time_step.cpp
+  viscosity_switch.cpp)
 target_link_libraries(grit_sph PUBLIC grit_options)
 add_subdirectory(constitutive)

@@ -24,6 +24,22 @@ std::vector<std::string> Effects::active() const {
   return names;
 }
 
+ViscositySwitch parse_viscosity_switch(const std::string& name) {
+  if (name == "none") return ViscositySwitch::none;
+  if (name == "balsara") return ViscositySwitch::balsara;
+  if (name == "morris_monaghan") return ViscositySwitch::morris_monaghan;
+  throw std::invalid_argument("numerics.viscosity_switch: '" + name +
+                              "' is not one of \"none\", \"balsara\", \"morris_monaghan\"");
+}
+
+const char* name_of(ViscositySwitch s) {
+  switch (s) {
+    case ViscositySwitch::balsara: return "balsara";
+    case ViscositySwitch::morris_monaghan: return "morris_monaghan";
+    default: return "none";
+  }
+}
+
 namespace {
 
 void require(bool ok, const std::string& what) {
@@ -42,6 +58,8 @@ void TargetModel::validate() const {
   require(n.acceleration_factor > 0.0 && n.acceleration_factor <= 1.0,
           "numerics.acceleration_factor must lie in (0, 1]");
   require(n.viscosity_alpha >= 0.0 && n.viscosity_beta >= 0.0, "artificial viscosity alpha and beta must be >= 0");
+  require(n.viscosity_minimum >= 0.0 && n.viscosity_minimum <= 1.0, "numerics.viscosity_minimum must lie in [0, 1]");
+  require(n.viscosity_decay > 0.0 && n.viscosity_decay <= 1.0, "numerics.viscosity_decay must lie in (0, 1]");
   require(n.xsph_epsilon >= 0.0 && n.xsph_epsilon <= 1.0, "numerics.xsph_epsilon must lie in [0, 1]");
   require(n.artificial_stress_epsilon >= 0.0 && n.artificial_stress_epsilon <= 1.0,
           "numerics.artificial_stress_epsilon must lie in [0, 1]");

@@ -28,6 +28,18 @@ struct Effects {
   std::vector<std::string> active() const;
 };
 
+// Where the artificial viscosity acts (docs/energy.md, "Low dissipation"). Each gives every particle
+// a factor f_i in [0, 1] on alpha and beta; a pair uses (f_i + f_j)/2.
+//   none             f = 1: Monaghan's viscosity in every approaching pair, shear flow included;
+//   balsara          f = |div v| / (|div v| + sqrt(2) |L - div v I / D| + 1e-4 c / h) from the last step's
+//                    velocity gradient (Balsara 1995, with the whole non-volumetric part of L in place of
+//                    the curl, so that isochoric plastic flow, rotational or not, is let through);
+//   morris_monaghan  df/dt = -(f - f_min)/tau + max(-div v, 0) (1 - f), tau = h / (l c)
+//                    (Morris & Monaghan 1997): f rises in compression and decays behind it.
+enum class ViscositySwitch { none, balsara, morris_monaghan };
+ViscositySwitch parse_viscosity_switch(const std::string& name);  // std::invalid_argument naming the accepted
+const char* name_of(ViscositySwitch s);
+
 struct Numerics {
   KernelType kernel = KernelType::cubic_spline;  // the paper's family
   double particle_spacing = 0.0;                 // dx, m (sets h and the artificial-stress reference)
@@ -36,6 +48,9 @@ struct Numerics {
   double acceleration_factor = 0.25;             // dt <= factor sqrt(h / |a|)
   double viscosity_alpha = 1.0;                  // Monaghan alpha (linear term)
   double viscosity_beta = 1.0;                   // Monaghan beta (quadratic term)
+  ViscositySwitch viscosity_switch = ViscositySwitch::none;
+  double viscosity_minimum = 0.1;  // f_min of morris_monaghan (alpha_min / alpha)
+  double viscosity_decay = 0.2;    // l of morris_monaghan: f decays over h / (l c)
   double xsph_epsilon = 0.5;
   double artificial_stress_epsilon = 0.3;
   double artificial_stress_exponent = 4.0;

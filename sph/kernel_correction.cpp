@@ -36,9 +36,9 @@ std::size_t correction_direct(const Particles<D>& p, const NeighbourGrid<D>& gri
       const double w = gradient_factor<K>(xji.squaredNorm(), h);
       if (w == 0.0) continue;
       // grad_i W_ij = W'(r) x_ij / r = -W'(r) x_ji / r
-      const double volume_j = p.mass[j] / p.density[j];
-      M.noalias() += (-w * volume_j) * xji * xji.transpose();
+      M.noalias() += (-w * p.mass[j]) * xji * xji.transpose();
     }
+    M /= p.density[i];
     fallbacks += invert(M, num, B[i]);
   }
   return fallbacks;
@@ -53,13 +53,10 @@ std::size_t correction_cached(const Particles<D>& p, const NeighbourGrid<D>& gri
   const std::size_t n = p.size();
   update_reverse_entries(grid, cache);
   cache.gradient_factor.resize(grid.pair_count());
-  cache.volume.resize(n);
   double* factor = cache.gradient_factor.data();
-  double* volume = cache.volume.data();
   const std::uint32_t* reverse = cache.reverse_entry.data();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    volume[i] = p.mass[i] / p.density[i];
     const Vec<D> xi = p.position[i];
     const std::span<const Index> list = grid.neighbours(i);
     const std::size_t e0 = grid.first_entry(i);
@@ -80,8 +77,9 @@ std::size_t correction_cached(const Particles<D>& p, const NeighbourGrid<D>& gri
       const double w = factor[e];
       if (w == 0.0) continue;
       const Vec<D> xji = p.position[j] - xi;
-      M.noalias() += (-w * volume[j]) * xji * xji.transpose();
+      M.noalias() += (-w * p.mass[j]) * xji * xji.transpose();
     }
+    M /= p.density[i];
     fallbacks += invert(M, num, B[i]);
   }
   cache.factors_ready = true;

@@ -1,7 +1,9 @@
 #pragma once
 // Kernel gradient correction (Bonet & Lok 1999; Randles & Libersky 1996):
-//   B_i = M_i^-1,  M_i = sum_j V_j grad_i W_ij (x) (x_j - x_i),
-// so that sum_j V_j (f_j - f_i) B_i grad_i W_ij is exact for linear f.
+//   B_i = M_i^-1,  M_i = sum_j (m_j / rho_i) grad_i W_ij (x) (x_j - x_i),
+// so that sum_j (m_j / rho_i) (f_j - f_i) B_i grad_i W_ij is exact for linear f. The weights are
+// m_j / rho_i (not V_j = m_j / rho_j) because that is the velocity gradient whose adjoint is the
+// momentum equation's sigma / rho^2 form (sph/pair_terms.hpp): the same B then enters both.
 // M is symmetric positive definite on a well-filled support; where it is not (free corners,
 // isolated or failed particles) B falls back to the identity, i.e. the plain SPH gradient.
 #include <cstddef>

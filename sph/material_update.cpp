@@ -144,7 +144,12 @@ void accumulate_damage(Particles<D>& p, const Material& material) {
     p.damage[i] = std::min(
         1.0, p.damage[i] + material.damage.damage_increment(deps, triaxiality, rate,
                                                             temperature_of(p, i, material)));
-    if (p.damage[i] >= 1.0) store_deviator(p, i, Eigen::Matrix3d::Zero());
+    if (p.damage[i] >= 1.0) {
+      // The elastic deviatoric energy the particle held is released with its deviator: booked, so
+      // that the ledger still says where the deviatoric work went.
+      p.fracture_energy[i] += s.squaredNorm() / (4.0 * material.elastic.shear_modulus() * p.density[i]);
+      store_deviator(p, i, Eigen::Matrix3d::Zero());
+    }
   }
 }
 

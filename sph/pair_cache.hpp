@@ -1,12 +1,13 @@
 #pragma once
 // Pair quantities a step computes once and its three pair passes share. Positions do not move
 // between the first pair pass (KGC, or momentum without it) and the rates pass, so the kernel
-// gradient factor W'(r)/r of every listed pair is the same in all three, and the rates pass can
-// reuse the momentum pass's pair force A_ij g_ij for the energy instead of assembling it again.
+// gradient factor W'(r)/r of every listed pair is the same in all three; the momentum pass assembles
+// each pair force once (for j > i) and mirrors it, and leaves the pair's viscous pressure Pi_ij and
+// artificial-stress factor f_ij^n for the rates pass, which books their work.
 //
-// Memory: (D + 1) doubles and a 4-byte index per neighbour-list entry (2D ~23 entries: 640 B per
-// particle; 3D ~90: 3 kB) plus a few per-particle arrays. numerics.pair_cache = false drops it and every pass
-// recomputes what it needs: the same arithmetic on the same inputs, so the results are
+// Memory: D + 1 doubles (+1 with viscosity, +1 with artificial stress) and a 4-byte index per
+// neighbour-list entry, plus a few per-particle arrays. numerics.pair_cache = false drops it and every
+// pass recomputes what it needs: the same arithmetic on the same inputs, so the results are
 // bit-identical either way (tests/sph/test_pair_cache.cpp) and only the cost differs.
 #include <cstddef>
 #include <cstdint>
@@ -21,14 +22,15 @@ template <int D>
 struct PairCache {
   // Per neighbour-list entry (NeighbourGrid::first_entry(i) + k for the k-th neighbour of i).
   std::vector<double> gradient_factor;  // W'(r)/r, 1/m^(D+2); exactly 0 at r = 0 and beyond the support
-  Array<Vec<D>> pair_force;             // A_ij g_ij of the momentum pass, m^(D+2)/(kg s^2) (times m_j: m/s^2)
+  Array<Vec<D>> pair_force;             // A_ij grad_i W_ij of the momentum pass (times m_j: m/s^2)
+  std::vector<double> viscous_pressure; // Pi_ij of the momentum pass, m^5/(kg s^2) (with viscosity)
+  std::vector<double> stress_factor;    // f_ij^n of the artificial stress (with artificial stress)
   // The entry of the same pair in the other particle's list (j's entry for i), for the lists of
   // NeighbourGrid build `reverse_generation`: the momentum pass assembles each pair force once.
   std::vector<std::uint32_t> reverse_entry;
   std::uint64_t reverse_generation = 0;
   // Per particle.
-  std::vector<double> volume;           // m_j / rho_j, m^D
-  Array<Mat<D>> stress_over_rho2;       // sigma / rho^2, Pa m^6/kg^2
+  Array<Mat<D>> stress_term;            // sigma B / rho^2 (B = I without KGC), Pa m^6/kg^2
   Array<Vec<D>> half_velocity;          // v + dt a (v^{n+1/2})
   Array<Vec<D>> mean_velocity;          // v + dt a / 2 (the time-centred velocity)
 
@@ -38,8 +40,9 @@ struct PairCache {
   void begin_step() { factors_ready = forces_ready = false; }
 
   std::size_t bytes() const {
-    return reverse_entry.capacity() * sizeof(std::uint32_t) + gradient_factor.capacity() * sizeof(double) + pair_force.capacity() * sizeof(Vec<D>) +
-           volume.capacity() * sizeof(double) + stress_over_rho2.capacity() * sizeof(Mat<D>) +
+    return reverse_entry.capacity() * sizeof(std::uint32_t) +
+           (gradient_factor.capacity() + viscous_pressure.capacity() + stress_factor.capacity()) * sizeof(double) +
+           pair_force.capacity() * sizeof(Vec<D>) + stress_term.capacity() * sizeof(Mat<D>) +
            (half_velocity.capacity() + mean_velocity.capacity()) * sizeof(Vec<D>);
   }
 };

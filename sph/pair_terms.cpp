@@ -14,6 +14,9 @@ PairSettings pair_settings(const TargetModel& model) {
   s.viscosity = model.effects.artificial_viscosity;
   s.alpha = num.viscosity_alpha;
   s.beta = num.viscosity_beta;
+  s.viscosity_switch = num.viscosity_switch;
+  s.viscosity_minimum = num.viscosity_minimum;
+  s.viscosity_decay = num.viscosity_decay;
   s.stress_exponent = num.artificial_stress_exponent;
   s.reference_kernel_value = with_kernel<D>(
       num.kernel, [&](auto k) { return decltype(k)::value(num.particle_spacing, s.smoothing_length); });
@@ -27,12 +30,15 @@ namespace {
 
 // Everything a pair term reads, with the optional fields resolved once. Its helpers are forced
 // inline: called once per pair, an out-of-line call costs a third of the momentum pass (callgrind).
+// Every pair quantity is computed with the same bits from i's side and from j's (negated
+// separations and velocity differences, commutative sums), which the cache's mirroring relies on.
 template <int D, class K, bool kCorrected>
 struct PairContext {
   const Particles<D>& p;
   const PairSettings& s;
   double h, eta2, w_ref;
   bool strength, viscosity, art_stress, quartic_art_stress;
+  const double* switch_factor;  // per-particle viscosity factor, or null (factor 1)
 
   PairContext(const Particles<D>& particles, const PairSettings& settings)
       : p(particles),
@@ -43,11 +49,12 @@ struct PairContext {
         strength(!particles.deviatoric_stress.empty()),
         viscosity(settings.viscosity),
         art_stress(!particles.artificial_stress.empty()),
-        quartic_art_stress(settings.stress_exponent == 4.0) {}
+        quartic_art_stress(settings.stress_exponent == 4.0),
+        switch_factor(particles.viscosity_switch.empty() ? nullptr : particles.viscosity_switch.data()) {}
 
   [[gnu::always_inline]] double gradient_factor(double r2) const { return sph::gradient_factor<K>(r2, h); }
 
-  // sigma_i / rho_i^2
+  // sigma_i / rho_i^2 (total stress), before the correction.
   [[gnu::always_inline]] Mat<D> stress_over_rho2(std::size_t i) const {
     const double inv2 = 1.0 / (p.density[i] * p.density[i]);
     Mat<D> a = (-p.pressure[i] * inv2) * Mat<D>::Identity();
@@ -55,33 +62,39 @@ struct PairContext {
     return a;
   }
 
-  // A_ij g_ij for the pair (i, j) at separation xij, with the old velocities for viscosity.
-  [[gnu::always_inline]] Vec<D> force_term(std::size_t i, std::size_t j, const Mat<D>& Si, const Mat<D>& Sj, const Vec<D>& xij,
-                    const Vec<D>& g) const {
-    Mat<D> A = Si + Sj;
-    if (viscosity) {
-      const double vx = (p.velocity[i] - p.velocity[j]).dot(xij);
-      if (vx < 0.0) {
-        const double mu = h * vx / (xij.squaredNorm() + eta2);
-        const double c = 0.5 * (p.sound_speed[i] + p.sound_speed[j]);
-        const double rho = 0.5 * (p.density[i] + p.density[j]);
-        A.diagonal().array() -= (-s.alpha * c * mu + s.beta * mu * mu) / rho;
-      }
-    }
-    if (art_stress) {
-      const double f = K::value(std::sqrt(xij.squaredNorm()), h) / w_ref;
-      const double fn = quartic_art_stress ? (f * f) * (f * f) : std::pow(f, s.stress_exponent);
-      A.noalias() += fn * (p.artificial_stress[i] + p.artificial_stress[j]);
-    }
-    return A * g;
+  // T_i = sigma_i B_i / rho_i^2: the adjoint of the corrected velocity gradient.
+  [[gnu::always_inline]] Mat<D> stress_term(std::size_t i) const {
+    if constexpr (kCorrected)
+      return stress_over_rho2(i) * p.gradient_correction[i];
+    else
+      return stress_over_rho2(i);
   }
 
-  // The pair gradient used by momentum and energy: symmetric correction keeps it antisymmetric.
-  [[gnu::always_inline]] Vec<D> symmetric_gradient(std::size_t i, std::size_t j, const Vec<D>& grad) const {
-    if constexpr (kCorrected)
-      return 0.5 * ((p.gradient_correction[i] + p.gradient_correction[j]) * grad);
-    else
-      return grad;
+  // Monaghan's Pi_ij (>= 0) from the old velocities, scaled by the pair's switch factor; 0 for
+  // separating pairs.
+  [[gnu::always_inline]] double viscous_pressure(std::size_t i, std::size_t j, const Vec<D>& xij) const {
+    const double vx = (p.velocity[i] - p.velocity[j]).dot(xij);
+    if (!(vx < 0.0)) return 0.0;
+    const double mu = h * vx / (xij.squaredNorm() + eta2);
+    const double c = 0.5 * (p.sound_speed[i] + p.sound_speed[j]);
+    const double rho = 0.5 * (p.density[i] + p.density[j]);
+    const double pi = (-s.alpha * c * mu + s.beta * mu * mu) / rho;
+    return switch_factor ? 0.5 * (switch_factor[i] + switch_factor[j]) * pi : pi;
+  }
+
+  // f_ij^n = (W(r)/W(dx))^n of the artificial stress.
+  [[gnu::always_inline]] double stress_factor(double r2) const {
+    const double f = K::value(std::sqrt(r2), h) / w_ref;
+    return quartic_art_stress ? (f * f) * (f * f) : std::pow(f, s.stress_exponent);
+  }
+
+  // The pair force [T_i + T_j - Pi I + fn (R_i + R_j)] g.
+  [[gnu::always_inline]] Vec<D> force_term(std::size_t i, std::size_t j, const Mat<D>& Ti, const Mat<D>& Tj,
+                                           double pi, double fn, const Vec<D>& g) const {
+    Mat<D> A = Ti + Tj;
+    if (viscosity) A.diagonal().array() -= pi;
+    if (art_stress) A.noalias() += fn * (p.artificial_stress[i] + p.artificial_stress[j]);
+    return A * g;
   }
 };
 
@@ -93,39 +106,45 @@ void momentum_direct(Particles<D>& p, const NeighbourGrid<D>& grid, const PairSe
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     const Vec<D> xi = p.position[i];
-    const Mat<D> Si = c.stress_over_rho2(i);
+    const Mat<D> Ti = c.stress_term(i);
     Vec<D> a = Vec<D>::Zero();
     for (const Index j : grid.neighbours(i)) {
       const Vec<D> xij = xi - p.position[j];
-      const double w = c.gradient_factor(xij.squaredNorm());
+      const double r2 = xij.squaredNorm();
+      const double w = c.gradient_factor(r2);
       if (w == 0.0) continue;
-      const Vec<D> g = c.symmetric_gradient(i, j, w * xij);
-      a.noalias() += p.mass[j] * c.force_term(i, j, Si, c.stress_over_rho2(j), xij, g);
+      const double pi = c.viscosity ? c.viscous_pressure(i, j, xij) : 0.0;
+      const double fn = c.art_stress ? c.stress_factor(r2) : 0.0;
+      a.noalias() += p.mass[j] * c.force_term(i, j, Ti, c.stress_term(j), pi, fn, w * xij);
     }
     p.acceleration[i] = a;
   }
 }
 
-// With a cache: each pair force once. f_ji = -f_ij to the bit (A_ij = A_ji: sums of the same two
+// With a cache: each pair force once. f_ji = -f_ij to the bit (the bracket is a sum of the same
 // terms; g_ji = -g_ij: the same products of negated separations), so the first pass assembles the
 // pairs j > i, and the second sums every particle's entries in list order, negating the mirrored
-// ones, which is the direct pass's sum exactly. Both passes leave every entry's factor and force
-// in the cache for the rates pass.
+// ones, which is the direct pass's sum exactly. Both passes leave every entry's factor, force,
+// Pi_ij and f_ij^n in the cache for the rates pass.
 template <int D, class K, bool kCorrected>
 void momentum_cached(Particles<D>& p, const NeighbourGrid<D>& grid, const PairSettings& s, PairCache<D>& cache) {
   const PairContext<D, K, kCorrected> c(p, s);
   const std::size_t n = p.size();
   update_reverse_entries(grid, cache);
-  cache.stress_over_rho2.resize(n);
+  cache.stress_term.resize(n);
   cache.gradient_factor.resize(grid.pair_count());
   cache.pair_force.resize(grid.pair_count());
-  Mat<D>* S = cache.stress_over_rho2.data();
+  cache.viscous_pressure.resize(c.viscosity ? grid.pair_count() : 0);
+  cache.stress_factor.resize(c.art_stress ? grid.pair_count() : 0);
+  Mat<D>* T = cache.stress_term.data();
   double* factor = cache.gradient_factor.data();
   Vec<D>* force = cache.pair_force.data();
+  double* visc = cache.viscous_pressure.data();
+  double* sf = cache.stress_factor.data();
   const std::uint32_t* reverse = cache.reverse_entry.data();
   const bool factors_ready = cache.factors_ready;
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) S[i] = c.stress_over_rho2(i);
+  for (std::size_t i = 0; i < n; ++i) T[i] = c.stress_term(i);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     const Vec<D> xi = p.position[i];
@@ -134,14 +153,18 @@ void momentum_cached(Particles<D>& p, const NeighbourGrid<D>& grid, const PairSe
     for (std::size_t k = 0; k < list.size(); ++k) {
       const Index j = list[k];
       if (j < i) continue;
+      const std::size_t e = e0 + k;
       const Vec<D> xij = xi - p.position[j];
+      const double r2 = xij.squaredNorm();
       double w;
       if (factors_ready)
-        w = factor[e0 + k];
+        w = factor[e];
       else
-        factor[e0 + k] = w = c.gradient_factor(xij.squaredNorm());
+        factor[e] = w = c.gradient_factor(r2);
       if (w == 0.0) continue;
-      force[e0 + k] = c.force_term(i, j, S[i], S[j], xij, c.symmetric_gradient(i, j, w * xij));
+      const double pi = c.viscosity ? (visc[e] = c.viscous_pressure(i, j, xij)) : 0.0;
+      const double fn = c.art_stress ? (sf[e] = c.stress_factor(r2)) : 0.0;
+      force[e] = c.force_term(i, j, T[i], T[j], pi, fn, w * xij);
     }
   }
 #pragma omp parallel for schedule(static)
@@ -154,7 +177,11 @@ void momentum_cached(Particles<D>& p, const NeighbourGrid<D>& grid, const PairSe
       const std::size_t e = e0 + k;
       if (j < i && !factors_ready) factor[e] = factor[reverse[e]];
       if (factor[e] == 0.0) continue;
-      if (j < i) force[e] = -force[reverse[e]];
+      if (j < i) {
+        force[e] = -force[reverse[e]];
+        if (c.viscosity) visc[e] = visc[reverse[e]];
+        if (c.art_stress) sf[e] = sf[reverse[e]];
+      }
       a.noalias() += p.mass[j] * force[e];
     }
     p.acceleration[i] = a;
@@ -162,7 +189,20 @@ void momentum_cached(Particles<D>& p, const NeighbourGrid<D>& grid, const PairSe
   cache.factors_ready = cache.forces_ready = true;
 }
 
-// kCached: the gradient factors and pair forces of this step's momentum pass are in the cache.
+// The ledger fields a step adds to, resolved once (null: not allocated).
+struct LedgerFields {
+  double *volumetric, *deviatoric, *viscous, *art_stress, *xsph;
+  template <int D>
+  explicit LedgerFields(Particles<D>& p)
+      : volumetric(data(p.volumetric_work)),
+        deviatoric(data(p.deviatoric_work)),
+        viscous(data(p.viscous_heat)),
+        art_stress(data(p.artificial_stress_work)),
+        xsph(data(p.xsph_work)) {}
+  static double* data(std::vector<double>& v) { return v.empty() ? nullptr : v.data(); }
+};
+
+// kCached: the gradient factors and pair terms of this step's momentum pass are in the cache.
 template <int D, class K, bool kCorrected, bool kCached>
 void rates(Particles<D>& p, const NeighbourGrid<D>& grid, const PairSettings& s, double dt,
            double xsph_epsilon, PairCache<D>* cache) {
@@ -171,71 +211,89 @@ void rates(Particles<D>& p, const NeighbourGrid<D>& grid, const PairSettings& s,
   const std::size_t n = p.size();
   const bool store_gradient = !p.velocity_gradient.empty();
   const bool xsph = !p.xsph_velocity.empty();
+  const LedgerFields ledger(p);
   const double* factor = nullptr;
-  const Vec<D>* force = nullptr;
+  const double* visc = nullptr;
+  const double* sf = nullptr;
   const Vec<D>* v_half = nullptr;
   const Vec<D>* v_mean = nullptr;
-  const double* volume = nullptr;
   if constexpr (kCached) {
     cache->half_velocity.resize(n);
     cache->mean_velocity.resize(n);
-    cache->volume.resize(n);
     Vec<D>* vh = cache->half_velocity.data();
     Vec<D>* vm = cache->mean_velocity.data();
-    double* vol = cache->volume.data();
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       vh[i] = p.velocity[i] + dt * p.acceleration[i];
       vm[i] = p.velocity[i] + 0.5 * dt * p.acceleration[i];
-      vol[i] = p.mass[i] / p.density[i];
     }
     factor = cache->gradient_factor.data();
-    force = cache->pair_force.data();
+    visc = cache->viscous_pressure.data();
+    sf = cache->stress_factor.data();
     v_half = vh;
     v_mean = vm;
-    volume = vol;
   }
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     const Vec<D> xi = p.position[i];
     const Vec<D> vi_half = p.velocity[i] + dt * p.acceleration[i];
     const Vec<D> vi_bar = p.velocity[i] + 0.5 * dt * p.acceleration[i];
-    [[maybe_unused]] Mat<D> Si;
-    if constexpr (!kCached) Si = c.stress_over_rho2(i);
     const std::span<const Index> list = grid.neighbours(i);
     const std::size_t e0 = grid.first_entry(i);
-    Mat<D> G = Mat<D>::Zero();  // sum_j V_j v_ij (x) grad_i W_ij: L = -G B_i^T
+    // sum_j m_j v_ij (x) grad_i W_ij at the half step and at the time-centred velocity:
+    // L = -G B_i^T / rho_i.
+    Mat<D> G_half = Mat<D>::Zero(), G_bar = Mat<D>::Zero();
     Vec<D> xsph_sum = Vec<D>::Zero();
-    double work = 0.0;
+    double heat = 0.0, stress_work = 0.0;
     for (std::size_t k = 0; k < list.size(); ++k) {
       const Index j = list[k];
       const Vec<D> xij = xi - p.position[j];
-      const double w = kCached ? factor[e0 + k] : c.gradient_factor(xij.squaredNorm());
+      const double r2 = kCached ? 0.0 : xij.squaredNorm();
+      const double w = kCached ? factor[e0 + k] : c.gradient_factor(r2);
       if (w == 0.0) continue;
       const Vec<D> grad = w * xij;
       const Vec<D> vij_half = vi_half - (kCached ? v_half[j] : Vec<D>(p.velocity[j] + dt * p.acceleration[j]));
-      const double volume_j = kCached ? volume[j] : p.mass[j] / p.density[j];
-      G.noalias() += (volume_j * vij_half) * grad.transpose();
-      Vec<D> f;
-      if constexpr (kCached)
-        f = force[e0 + k];
-      else
-        f = c.force_term(i, j, Si, c.stress_over_rho2(j), xij, c.symmetric_gradient(i, j, grad));
       const Vec<D> vij_bar = vi_bar - (kCached ? v_mean[j] : Vec<D>(p.velocity[j] + 0.5 * dt * p.acceleration[j]));
-      work += p.mass[j] * vij_bar.dot(f);
+      G_half.noalias() += (p.mass[j] * vij_half) * grad.transpose();
+      G_bar.noalias() += (p.mass[j] * vij_bar) * grad.transpose();
+      if (c.viscosity) {
+        const double pi = kCached ? visc[e0 + k] : c.viscous_pressure(i, j, xij);
+        heat += p.mass[j] * pi * vij_bar.dot(grad);
+      }
+      if (c.art_stress) {
+        const double fn = kCached ? sf[e0 + k] : c.stress_factor(r2);
+        stress_work += p.mass[j] * fn * vij_bar.dot((p.artificial_stress[i] + p.artificial_stress[j]) * grad);
+      }
       if (xsph)
-        xsph_sum.noalias() -=
-            p.mass[j] / (0.5 * (p.density[i] + p.density[j])) * K::value(std::sqrt(xij.squaredNorm()), h) * vij_half;
+        xsph_sum.noalias() -= p.mass[j] / (0.5 * (p.density[i] + p.density[j])) *
+                              K::value(std::sqrt(xij.squaredNorm()), h) * vij_half;
     }
-    Mat<D> L;
-    if constexpr (kCorrected)
-      L.noalias() = -G * p.gradient_correction[i].transpose();
-    else
-      L = -G;
-    p.energy_rate[i] = -0.5 * work;
+    const double inv_rho = 1.0 / p.density[i];
+    Mat<D> L, L_bar;
+    if constexpr (kCorrected) {
+      L.noalias() = (-inv_rho) * G_half * p.gradient_correction[i].transpose();
+      L_bar.noalias() = (-inv_rho) * G_bar * p.gradient_correction[i].transpose();
+    } else {
+      L = (-inv_rho) * G_half;
+      L_bar = (-inv_rho) * G_bar;
+    }
+    // The own stress on the own strain rate: -p tr(Lbar) / rho and s : Lbar / rho.
+    const double volumetric_rate = -p.pressure[i] * L_bar.trace() * inv_rho;
+    const double deviatoric_rate = c.strength ? (p.deviatoric_stress[i].cwiseProduct(L_bar)).sum() * inv_rho : 0.0;
+    const double viscous_rate = 0.5 * heat, art_stress_rate = -0.5 * stress_work;
+    p.energy_rate[i] = volumetric_rate + deviatoric_rate + viscous_rate + art_stress_rate;
     p.density_rate[i] = -p.density[i] * L.trace();
+    if (ledger.volumetric) ledger.volumetric[i] += dt * volumetric_rate;
+    if (ledger.deviatoric) ledger.deviatoric[i] += dt * deviatoric_rate;
+    if (ledger.viscous) ledger.viscous[i] += dt * viscous_rate;
+    if (ledger.art_stress) ledger.art_stress[i] += dt * art_stress_rate;
     if (store_gradient) p.velocity_gradient[i] = L;
-    if (xsph) p.xsph_velocity[i] = vi_half + xsph_epsilon * xsph_sum;
+    if (xsph) {
+      p.xsph_velocity[i] = vi_half + xsph_epsilon * xsph_sum;
+      // Positions move with the smoothed velocity, the energy equation with v: the forces' work on
+      // the difference is booked nowhere else.
+      if (ledger.xsph) ledger.xsph[i] += dt * p.acceleration[i].dot(p.xsph_velocity[i] - vi_half);
+    }
   }
 }
 

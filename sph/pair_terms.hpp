@@ -1,17 +1,23 @@
 #pragma once
-// The two pair passes of a step.
+// The two pair passes of a step: a variationally consistent pair (Bonet & Lok 1999), in which the
+// momentum equation is the adjoint of the velocity gradient that the constitutive update uses, so
+// that the work the energy equation books into a particle is the work of that particle's own stress
+// on its own strain rate, with or without kernel gradient correction (docs/energy.md).
 //
-// Momentum:  dv_i/dt = sum_j m_j A_ij g_ij,
-//   A_ij = sigma_i/rho_i^2 + sigma_j/rho_j^2 - Pi_ij I + f_ij^n (R_i + R_j),  sigma = -p I + s,
-//   g_ij = grad_i W_ij, or (B_i + B_j)/2 grad_i W_ij with kernel gradient correction
-//   (antisymmetric in ij, so linear momentum is conserved to round-off).
-// Rates, after the forces are known and with dt:
-//   L_i = -sum_j V_j (v_i - v_j)^{n+1/2} (x) B_i grad_i W_ij   (exact for linear velocity with KGC)
-//   drho_i/dt = -rho_i tr L_i                                  (the continuity equation)
-//   de_i/dt = -1/2 sum_j m_j vbar_ij . (A_ij g_ij),  vbar = (v^{n-1/2} + v^{n+1/2})/2
-// The energy rate uses the same A_ij g_ij as the momentum and the time-centred velocity, so that
-// kinetic plus internal energy is conserved to round-off by the leap-frog step (Owen 2014,
-// "compatible" differencing).
+// Velocity gradient (B_i = I without KGC; B_i = M_i^-1 makes it exact for linear velocity fields):
+//   L_i = -(1/rho_i) sum_j m_j v_ij (x) B_i grad_i W_ij
+// Momentum, its adjoint (sum_i m_i a_i . v_i = -sum_i m_i sigma_i : L_i / rho_i for any v):
+//   dv_i/dt = sum_j m_j [T_i + T_j - Pi_ij I + f_ij^n (R_i + R_j)] grad_i W_ij,  T_i = sigma_i B_i / rho_i^2
+//   (the bracket is symmetric in ij and grad_i W_ij antisymmetric: linear momentum to round-off;
+//   and, where B_i is exact, a rigid rotation does no work, so angular momentum too).
+// Rates, after the forces are known and with dt, v^{n+1/2} = v + dt a and vbar = v + dt a / 2:
+//   L_i from v^{n+1/2}                        (the constitutive update's strain rate and spin)
+//   drho_i/dt = -rho_i tr L_i                  (continuity)
+//   de_i/dt = sigma_i : Lbar_i / rho_i          (Lbar_i: L_i of vbar; the own-stress work)
+//           + 1/2 sum_j m_j Pi_ij vbar_ij . grad_i W_ij                (viscous heating)
+//           - 1/2 sum_j m_j f_ij^n vbar_ij . (R_i + R_j) grad_i W_ij   (artificial stress)
+// With the time-centred vbar, kinetic plus internal energy is conserved to round-off by the
+// leap-frog step, and each term is booked on its own ledger line (Particles::volumetric_work, ...).
 #include "sph/effects.hpp"
 #include "sph/neighbour_grid.hpp"
 #include "sph/pair_cache.hpp"
@@ -24,6 +30,8 @@ struct PairSettings {
   double smoothing_length = 0.0;
   bool viscosity = false;
   double alpha = 1.0, beta = 1.0;
+  ViscositySwitch viscosity_switch = ViscositySwitch::none;
+  double viscosity_minimum = 0.1, viscosity_decay = 0.2;  // morris_monaghan's f_min and l
   double stress_exponent = 4.0;        // n of the artificial stress factor f^n
   double reference_kernel_value = 1.0; // W(dx, h) for f_ij = W(r)/W(dx)
 };
@@ -33,15 +41,18 @@ PairSettings pair_settings(const TargetModel& model);
 
 // Writes the SPH acceleration of every particle into p.acceleration.
 // Strength is on when p.deviatoric_stress is allocated, KGC when p.gradient_correction is,
-// artificial stress when p.artificial_stress is. With a cache, the pass reads the gradient factors
-// when this step's KGC pass left them (else it writes them) and leaves its pair forces there.
+// artificial stress when p.artificial_stress is, the viscosity switch when p.viscosity_switch is.
+// With a cache, the pass reads the gradient factors when this step's KGC pass left them (else it
+// writes them) and leaves its pair terms there.
 template <int D>
 void compute_momentum_rate(Particles<D>& p, const NeighbourGrid<D>& grid, const PairSettings& s,
                            PairCache<D>* cache = nullptr);
 
 // Writes density_rate, energy_rate, velocity_gradient (when allocated) and xsph_velocity (when
-// allocated, with epsilon) from the velocities at the half step v + dt a. With a cache that holds
-// this step's momentum pass, it reuses its gradient factors and pair forces.
+// allocated, with epsilon) from the velocities at the half step v + dt a; adds this step's share of
+// each energy term (dt times its rate) to the ledger fields that are allocated, and updates the
+// viscosity switch for the next step. With a cache that holds this step's momentum pass, it reuses
+// its gradient factors and pair terms.
 template <int D>
 void compute_continuum_rates(Particles<D>& p, const NeighbourGrid<D>& grid, const PairSettings& s,
                              double dt, double xsph_epsilon, PairCache<D>* cache = nullptr);

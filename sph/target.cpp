@@ -9,6 +9,7 @@
 #include "sph/material_update.hpp"
 #include "sph/mls_density.hpp"
 #include "sph/reduce.hpp"
+#include "sph/viscosity_switch.hpp"
 
 namespace grit::sph {
 
@@ -54,6 +55,17 @@ void Target<D>::allocate_effect_fields() {
   if (fx.kernel_gradient_correction) ensure(p.gradient_correction, n, Mat<D>::Identity());
   if (fx.artificial_stress) ensure(p.artificial_stress, n, Mat<D>::Zero());
   if (fx.xsph) ensure(p.xsph_velocity, n, Vec<D>::Zero());
+  // The ledger (sph/energy_ledger.hpp): one field per term the energy equation books.
+  ensure(p.volumetric_work, n, 0.0);
+  if (fx.elasticity) ensure(p.deviatoric_work, n, 0.0);
+  if (fx.artificial_viscosity) ensure(p.viscous_heat, n, 0.0);
+  if (fx.artificial_stress) ensure(p.artificial_stress_work, n, 0.0);
+  if (fx.damage) ensure(p.fracture_energy, n, 0.0);
+  if (fx.xsph) ensure(p.xsph_work, n, 0.0);
+  if (viscosity_switch_on()) {
+    ensure(p.viscosity_switch, n, 1.0);  // full viscosity until the first velocity gradient is known
+    ensure(p.velocity_gradient, n, Mat<D>::Zero());
+  }
   for (std::size_t i = 0; i < n; ++i)
     if (p.motion[i] == Motion::clamped) p.velocity[i].setZero();
 }
@@ -69,6 +81,7 @@ void Target<D>::build_stage_list() {
   stages_.push_back("momentum");
   if (fx.gravity) stages_.push_back("gravity");
   stages_.push_back("continuum_rates");
+  if (viscosity_switch_on()) stages_.push_back("viscosity_switch");
   stages_.push_back("integration");
   if (fx.elasticity) stages_.push_back("deviatoric_stress");
   if (fx.plasticity) stages_.push_back("plasticity");
@@ -155,6 +168,7 @@ void Target<D>::advance(double dt) {
       if (p.motion[i] == Motion::clamped) p.acceleration[i].setZero();
   });
   timers_.time("continuum_rates", [&] { compute_continuum_rates(p, grid_, pair_, dt, model_.numerics.xsph_epsilon, pair_cache()); });
+  if (viscosity_switch_on()) timers_.time("viscosity_switch", [&] { update_viscosity_switch(p, pair_, dt); });
   timers_.time("integration", [&] {
     const bool xsph = fx.xsph;
 #pragma omp parallel for schedule(static)
@@ -245,6 +259,36 @@ double Target<D>::plastic_work() const {
   if (p.plastic_work.empty()) return 0.0;
   return deterministic_sum<double>(
       p.size(), [&](std::size_t i) { return p.mass[i] * p.plastic_work[i]; }, 0.0, scalar_scratch_);
+}
+
+template <int D>
+TargetEnergy Target<D>::energy() const {
+  const Particles<D>& p = particles_;
+  const double G = model_.material.elastic.shear_modulus();
+  auto at = [](const std::vector<double>& field, std::size_t i) { return field.empty() ? 0.0 : field[i]; };
+  std::vector<TargetEnergy> partial;
+  return deterministic_sum<TargetEnergy>(
+      p.size(),
+      [&](std::size_t i) {
+        const double m = p.mass[i];
+        TargetEnergy e;
+        e.kinetic = 0.5 * m * p.velocity[i].squaredNorm();
+        e.internal = m * p.specific_internal_energy[i];
+        e.volumetric_work = m * at(p.volumetric_work, i);
+        e.deviatoric_work = m * at(p.deviatoric_work, i);
+        if (!p.deviatoric_stress.empty() && !p.failed(i)) {
+          double ss = p.deviatoric_stress[i].squaredNorm();
+          if constexpr (D == 2) ss += p.stress_zz[i] * p.stress_zz[i];
+          e.elastic_deviatoric = m * ss / (4.0 * G * p.density[i]);
+        }
+        e.plastic_work = m * at(p.plastic_work, i);
+        e.fracture_energy = m * at(p.fracture_energy, i);
+        e.viscous_heat = m * at(p.viscous_heat, i);
+        e.artificial_stress_work = m * at(p.artificial_stress_work, i);
+        e.xsph_work = m * at(p.xsph_work, i);
+        return e;
+      },
+      TargetEnergy{}, partial);
 }
 
 template <int D>

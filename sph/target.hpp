@@ -6,7 +6,7 @@
 //                      a^n = SPH momentum [+ gravity]          <- the coupling adds contact here
 //   advance(dt):       clamped particles: a = 0 (their reaction is recorded);
 //                      rates with v^{n+1/2} = v + dt a: L, drho, de, [XSPH];
-//                      v += dt a; x += dt v; rho += dt drho; e += dt de;
+//                      [viscosity switch]; v += dt a; x += dt v; rho += dt drho; e += dt de;
 //                      [deviatoric stress (Jaumann)]; [plastic return]; [heating]; [damage]
 //
 // Only the stages of the active effects exist; each is timed under its name.
@@ -16,6 +16,7 @@
 
 #include "sph/byte_stream.hpp"
 #include "sph/effects.hpp"
+#include "sph/energy_ledger.hpp"
 #include "sph/neighbour_grid.hpp"
 #include "sph/pair_terms.hpp"
 #include "sph/particles.hpp"
@@ -62,6 +63,7 @@ class Target {
   double kinetic_energy() const;   // J (per metre in 2D), from the half-step velocities
   double internal_energy() const;  // J, sum m e (elastic, compressive and dissipated work)
   double plastic_work() const;     // J, sum m w_p (0 without plasticity)
+  TargetEnergy energy() const;     // the whole ledger, J
   Vec<D> momentum() const;         // kg m/s, of the free particles
   double mass() const;
   // Impulse the clamped particles exerted on the rest of the target so far, N s.
@@ -73,6 +75,9 @@ class Target {
   void allocate_effect_fields();
   bool neighbours_outdated() const;
   void build_stage_list();
+  bool viscosity_switch_on() const {
+    return model_.effects.artificial_viscosity && model_.numerics.viscosity_switch != ViscositySwitch::none;
+  }
   PairCache<D>* pair_cache() { return model_.numerics.pair_cache ? &pair_cache_ : nullptr; }
 
   TargetModel model_;

@@ -338,6 +338,9 @@ class Loader {
     num.acceleration_factor = n.real("acceleration_factor");
     num.viscosity_alpha = n.real("viscosity_alpha");
     num.viscosity_beta = n.real("viscosity_beta");
+    num.viscosity_switch = sph::parse_viscosity_switch(n.string("viscosity_switch"));
+    num.viscosity_minimum = n.real("viscosity_minimum");
+    num.viscosity_decay = n.real("viscosity_decay");
     num.xsph_epsilon = n.real("xsph_epsilon");
     num.artificial_stress_epsilon = n.real("artificial_stress_epsilon");
     num.artificial_stress_exponent = n.real("artificial_stress_exponent");
@@ -378,6 +381,7 @@ class Loader {
     l.min_density_ratio = c.real("min_density_ratio");
     l.max_density_ratio = c.real("max_density_ratio");
     l.max_energy_growth = c.real("max_energy_growth");
+    l.max_unpaid_work = c.real("max_unpaid_work");
     l.min_time_step_ratio = c.real("min_time_step_ratio");
     l.max_penetration_ratio = c.real("max_penetration_ratio");
     l.energy_interval = c.integer("energy_interval");

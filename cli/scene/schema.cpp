@@ -119,6 +119,13 @@ constexpr OutputField kOutputFields[] = {
     {"plastic_work", "plasticity", "J/kg dissipated by plastic flow"},
     {"temperature", "thermal_softening", "K"},
     {"damage", "damage", "Johnson-Cook damage, failed at >= 1"},
+    {"volumetric_work", "", "J/kg, pressure (EOS) work booked by the energy equation"},
+    {"deviatoric_work", "elasticity", "J/kg, deviatoric stress work booked by the energy equation"},
+    {"viscous_heat", "artificial_viscosity", "J/kg, artificial-viscosity heating"},
+    {"artificial_stress_work", "artificial_stress", "J/kg, work of the artificial stress"},
+    {"fracture_energy", "damage", "J/kg, elastic deviatoric energy released at failure"},
+    {"xsph_work", "xsph", "J/kg, work of the forces on the XSPH correction of the motion"},
+    {"viscosity_switch", "artificial_viscosity", "factor on alpha and beta set by numerics.viscosity_switch"},
 };
 
 std::vector<std::string> names_of_effects() {
@@ -543,6 +550,14 @@ std::vector<KeySpec> build_schema() {
           .le(100)
           .doc("Stop when the total energy (with the contact springs) exceeds its initial value plus the work of "
                "gravity by this fraction of that sum."));
+  add(Key("stability.max_unpaid_work", T::real)
+          .unit("-")
+          .def("0.02")
+          .gt(0)
+          .le(100)
+          .doc("Stop when the plastic work, the stored elastic energy and the energy released at failure exceed the "
+               "deviatoric work that paid for them by this fraction of the initial energy plus the work of gravity "
+               "(a thermodynamically inconsistent step; docs/energy.md)."));
   add(Key("stability.min_time_step_ratio", T::real)
           .unit("-")
           .def("0.001")
@@ -592,6 +607,27 @@ std::vector<KeySpec> build_schema() {
           .ge(0)
           .with({"artificial_viscosity"})
           .doc("Monaghan artificial viscosity, quadratic term."));
+  add(Key("numerics.viscosity_switch", T::string)
+          .def("\"none\"")
+          .one_of({"none", "balsara", "morris_monaghan"})
+          .with({"artificial_viscosity"})
+          .doc("Where the artificial viscosity acts: everywhere (none), scaled by the volumetric part of the "
+               "velocity gradient (balsara), or with a per-particle alpha that rises in compression and decays "
+               "behind it (morris_monaghan). docs/energy.md compares them."));
+  add(Key("numerics.viscosity_minimum", T::real)
+          .unit("-")
+          .def("0.1")
+          .ge(0)
+          .le(1)
+          .with({"artificial_viscosity"})
+          .doc("morris_monaghan: the factor on alpha and beta far from compression (alpha_min / alpha)."));
+  add(Key("numerics.viscosity_decay", T::real)
+          .unit("-")
+          .def("0.2")
+          .gt(0)
+          .le(1)
+          .with({"artificial_viscosity"})
+          .doc("morris_monaghan: l in the decay time h / (l c)."));
   add(Key("numerics.xsph_epsilon", T::real).unit("-").def("0.5").ge(0).le(1).with({"xsph"}).doc("XSPH factor."));
   add(Key("numerics.artificial_stress_epsilon", T::real)
           .unit("-")

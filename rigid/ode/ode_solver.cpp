@@ -2,6 +2,7 @@
 
 #include <ode/ode.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <memory>
@@ -128,8 +129,17 @@ class OdeSolver final : public Solver {
 
   // One touching pair: its contact points into contacts_ (body-carrying geom first, so that a
   // joint's first body exists and its feedback f1 is that body's).
+  //
+  // dSpaceCollide hands over each pair in the order of the space's internal lists, which ODE
+  // reorders as geoms move (dirty geoms first); so a world restored from a checkpoint could meet
+  // the same pair as (b, a) instead of (a, b), and dCollide's points, and so the step, would round
+  // differently. The pair is therefore put in an order of the scene alone: a body-carrying solid
+  // first, and of two bodies the one created first; the space reports pairs in its own order too, so
+  // the points are sorted by the pair's creation order afterwards (order_contacts).
   void collide(dGeomID g1, dGeomID g2) {
-    if (!static_cast<const Solid*>(dGeomGetData(g1))->body) std::swap(g1, g2);
+    const Solid* a = static_cast<const Solid*>(dGeomGetData(g1));
+    const Solid* b = static_cast<const Solid*>(dGeomGetData(g2));
+    if (!a->body || (b->body && creation_index(g2) < creation_index(g1))) std::swap(g1, g2);
     const Solid& s1 = *static_cast<const Solid*>(dGeomGetData(g1));
     const Solid& s2 = *static_cast<const Solid*>(dGeomGetData(g2));
     if (!s1.body) return;  // wall on wall
@@ -155,6 +165,29 @@ class OdeSolver final : public Solver {
       contacts_.push_back(pair_[i]);
       contact_bodies_.emplace_back(s1.body, s2.body);
     }
+  }
+
+  std::size_t creation_index(dGeomID g) const {
+    for (std::size_t k = 0; k < solids_.size(); ++k)
+      if (solids_[k]->geom == g) return k;
+    return solids_.size();
+  }
+
+  // This step's points, pair by pair in the solids' creation order (collide() above); within a pair
+  // dCollide's own order, which depends on the state only.
+  void order_contacts() {
+    order_.resize(contacts_.size());
+    for (std::size_t i = 0; i < order_.size(); ++i)
+      order_[i] = {creation_index(contacts_[i].geom.g1), creation_index(contacts_[i].geom.g2), i};
+    std::sort(order_.begin(), order_.end());
+    sorted_contacts_.resize(contacts_.size());
+    sorted_bodies_.resize(contacts_.size());
+    for (std::size_t i = 0; i < order_.size(); ++i) {
+      sorted_contacts_[i] = contacts_[order_[i][2]];
+      sorted_bodies_[i] = contact_bodies_[order_[i][2]];
+    }
+    contacts_.swap(sorted_contacts_);
+    contact_bodies_.swap(sorted_bodies_);
   }
 
   // This step's contact joints. limit: nullptr, ODE's own friction pyramid (dContactApprox1);
@@ -286,6 +319,7 @@ class OdeSolver final : public Solver {
       contacts_.clear();
       contact_bodies_.clear();
       dSpaceCollide(space_, this, &OdeSolver::near_callback);
+      order_contacts();
       if (feedback_.size() < contacts_.size()) feedback_.resize(contacts_.size());
     }
     if (!space_ || contacts_.empty() || collisions().friction == 0.0) {
@@ -366,6 +400,9 @@ class OdeSolver final : public Solver {
   std::array<dContact, kMaxContacts> pair_{};  // one pair's points
   std::vector<dContact> contacts_;             // this step's points, all pairs
   std::vector<std::pair<dBodyID, dBodyID>> contact_bodies_;
+  std::vector<std::array<std::size_t, 3>> order_;  // order_contacts' scratch: pair, then place in the list
+  std::vector<dContact> sorted_contacts_;
+  std::vector<std::pair<dBodyID, dBodyID>> sorted_bodies_;
   std::vector<dJointFeedback> feedback_;
   std::vector<double> start_, limits_;         // the Coulomb iteration's start state and force bounds
   ode_contact::Clipper clipper_;

@@ -24,6 +24,13 @@ struct LinearEos {
                                                           double /*specific_internal_energy*/) const noexcept {
     return bulk_modulus / reference_density;
   }
+  // The stored compression energy e_c(rho) = int_rho0^rho p / rho'^2 drho' [J/kg]
+  //   = (K / rho0) (ln(rho / rho0) + rho0 / rho - 1),
+  // what the pressure work -int p tr(L) / rho dt must equal (the energy ledger's EOS line).
+  [[nodiscard]] double compression_energy(double density) const noexcept {
+    return bulk_modulus / reference_density *
+           (std::log(density / reference_density) + reference_density / density - 1.0);
+  }
   // The density at which p = 0 [kg/m^3]: rho0, whatever the energy.
   [[nodiscard]] constexpr double zero_pressure_density(double /*specific_internal_energy*/) const noexcept {
     return reference_density;

@@ -8,3 +8,8 @@ grit_test(test_verification_cases SOURCES test_verification_cases.cpp LIBS grit_
 target_compile_definitions(test_verification_cases PRIVATE GRIT_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
 grit_test(test_verification_cases_long SOURCES test_verification_cases_long.cpp LIBS grit_app LABELS long)
 target_compile_definitions(test_verification_cases_long PRIVATE GRIT_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
+
+# The energy ledger on the coupled impact of issue 15 (docs/energy.md).
+grit_test(test_energy_cases SOURCES test_energy_cases.cpp LIBS grit_app)
+target_compile_definitions(test_energy_cases PRIVATE GRIT_CASES_DIR="${PROJECT_SOURCE_DIR}/cases"
+  GRIT_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

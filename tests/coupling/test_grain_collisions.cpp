@@ -159,7 +159,9 @@ TEST_P(GrainCollisions, ACheckpointInTheMiddleOfACollisionContinuesBitIdenticall
   for (int k = 0; k < 200; ++k) b->step();
   const std::vector<double> second = snapshot(*b);
   ASSERT_EQ(first.size(), second.size());
-  EXPECT_EQ(std::memcmp(first.data(), second.data(), first.size() * sizeof(double)), 0) << GetParam();
+  std::size_t differ = 0;
+  while (differ < first.size() && std::memcmp(&first[differ], &second[differ], sizeof(double)) == 0) ++differ;
+  EXPECT_EQ(differ, first.size()) << GetParam() << ": word " << differ << " of " << first.size() << " differs first";
 }
 
 struct BackendName {

@@ -53,7 +53,8 @@ void kgc_reproduces_linear_gradient(KernelType kernel) {
       for (Index j : grid.neighbours(i)) {
         const Vec<D> xij = p.position[i] - p.position[j];
         const double r = xij.norm();
-        grad += p.mass[j] / p.density[j] * (f(p.position[j]) - f(p.position[i])) *
+        // The weights of sph/kernel_correction.hpp: m_j / rho_i (the adjoint of the sigma/rho^2 pair).
+        grad += p.mass[j] / p.density[i] * (f(p.position[j]) - f(p.position[i])) *
                 (B[i] * (K::derivative(r, h) / r * xij));
       }
       ASSERT_LT((grad - slope).norm(), 1e-10 * slope.norm()) << "particle " << i;

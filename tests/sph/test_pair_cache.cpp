@@ -18,6 +18,7 @@ namespace {
 struct Terms {
   bool kgc, artificial_stress, xsph;
   KernelType kernel;
+  ViscositySwitch viscosity_switch = ViscositySwitch::none;
 };
 
 template <int D>
@@ -28,6 +29,7 @@ Target<D> compressed_sheared_block(const Terms& t, bool cache) {
   model.effects.kernel_gradient_correction = t.kgc;
   model.effects.artificial_stress = t.artificial_stress;
   model.effects.xsph = t.xsph;
+  model.numerics.viscosity_switch = t.viscosity_switch;
   model.numerics.kernel = t.kernel;
   model.numerics.pair_cache = cache;
   const int cells = D == 2 ? 16 : 7;
@@ -84,6 +86,10 @@ TEST(PairCache, BitIdenticalWithKgcAndViscosity2D) { expect_bit_identical<2>({tr
 TEST(PairCache, BitIdenticalWithoutKgc2D) { expect_bit_identical<2>({false, false, false, KernelType::cubic_spline}); }
 TEST(PairCache, BitIdenticalWithArtificialStressAndXsph2D) {
   expect_bit_identical<2>({true, true, true, KernelType::cubic_spline});
+}
+TEST(PairCache, BitIdenticalWithViscositySwitches2D) {
+  expect_bit_identical<2>({true, false, false, KernelType::cubic_spline, ViscositySwitch::balsara});
+  expect_bit_identical<2>({false, true, false, KernelType::cubic_spline, ViscositySwitch::morris_monaghan});
 }
 TEST(PairCache, BitIdenticalWithWendland2D) { expect_bit_identical<2>({true, true, false, KernelType::wendland_c2}); }
 TEST(PairCache, BitIdenticalWithKgcAndViscosity3D) { expect_bit_identical<3>({true, false, false, KernelType::cubic_spline}); }

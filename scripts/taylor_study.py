@@ -1,0 +1,108 @@
+#!/usr/bin/env python3
+"""The Taylor-test study (docs/energy.md): runs grit on the shipped Taylor scenes over a ladder of
+spacings and numerics, reads each run's final length, foot diameter, energy ledger and wall time,
+Richardson-extrapolates the lengths over the three finest spacings, and writes a CSV and a table.
+
+  scripts/taylor_study.py --out study/taylor                        # both metals, D0/12, /18, /24
+  scripts/taylor_study.py --out study/t --metals copper --divisions 12 \
+      --set numerics.viscosity_switch='"balsara"' --label balsara    # one variant
+Reruns skip the runs whose summary.json exists."""
+import argparse, csv, json, math, os, subprocess, sys, tomllib
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+D0 = 7.62e-3  # m, both bars
+METALS = {  # scene, measured final length and foot diameter (mm), source
+    "copper": ("cases/taylor_bar_copper_3d.toml", 16.205, 13.56, "Johnson & Cook 1983 via Zerilli & Armstrong 1987"),
+    "aluminium": ("cases/taylor_bar_al6061_3d.toml", 16.50, 16.6, "Wilkins & Guinan 1973"),
+}
+
+
+def run(grit, scene, out, overrides, threads):
+    if os.path.exists(os.path.join(out, "summary.json")):
+        return
+    cmd = [grit, "run", os.path.join(ROOT, scene), "--out", out, "--threads", str(threads)]
+    for o in overrides:
+        cmd += ["--set", o]
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+
+
+def read(out):
+    s = json.load(open(os.path.join(out, "summary.json")))
+    x, e = s["target_extent"], s["energy"]
+    e0 = e["initial_total"]
+    t = e["target"]
+    return {
+        "particles": s["particles"], "steps": s["steps"], "wall_time_s": s["wall_time_s"],
+        "final_length_mm": x["size_m"][1] * 1e3, "foot_diameter_mm": x["end_width_m"] * 1e3,
+        "plastic_fraction": t["plastic_work"] / e0,
+        "viscous_fraction": t["viscous_heat"] / e0,
+        "numerical_fraction": e["numerical_dissipation_fraction"],
+        "friction_fraction": e["friction_loss"] / e0,
+    }
+
+
+def richardson(h, f):
+    """Extrapolates f(h) = f0 + c h^p from three spacings (p from the data when the changes are
+    monotone and shrink; else first order from the two finest). Returns (f0, p)."""
+    (h1, f1), (h2, f2), (h3, f3) = sorted(zip(h, f), reverse=True)  # coarse to fine
+    d12, d23 = f1 - f2, f2 - f3
+    r = h1 / h2
+    if d12 != 0 and d23 != 0 and d23 / d12 > 0 and abs(d23) < abs(d12) and abs(h2 / h3 - r) < 1e-9 * r:
+        p = math.log(d12 / d23) / math.log(r)
+        return f3 - d23 / (r ** p - 1.0), p
+    p = 1.0
+    return f3 - d23 / (h2 / h3 - 1.0), p
+
+
+def main():
+    a = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    a.add_argument("--out", required=True)
+    a.add_argument("--grit", default=os.path.join(ROOT, "build", "cli", "grit"))
+    a.add_argument("--metals", nargs="+", default=list(METALS), choices=list(METALS))
+    a.add_argument("--divisions", nargs="+", type=int, default=[12, 18, 24], help="D0 / dx")
+    a.add_argument("--set", action="append", default=[], dest="overrides", help="grit --set, for every run")
+    a.add_argument("--friction", type=float, default=0.0, help="Coulomb coefficient of the wall (adds effect friction)")
+    a.add_argument("--label", default="default", help="names this variant in the CSV")
+    a.add_argument("--threads", type=int, default=2)
+    args = a.parse_args()
+    os.makedirs(args.out, exist_ok=True)
+    rows = []
+    for metal in args.metals:
+        scene, length, foot, source = METALS[metal]
+        for n in args.divisions:
+            out = os.path.join(args.out, f"{metal}-{args.label}-d{n}")
+            overrides = [f"target.resolution={D0 / n!r}"] + args.overrides
+            if args.friction > 0.0:
+                effects = tomllib.load(open(os.path.join(ROOT, scene), "rb"))["effects"] + ["friction"]
+                overrides += ["effects=" + json.dumps(effects), f"contact.friction_coefficient={args.friction!r}"]
+            run(args.grit, scene, out, overrides, args.threads)
+            r = read(out)
+            r.update(metal=metal, variant=args.label, divisions=n, dx_mm=D0 / n * 1e3,
+                     length_error=r["final_length_mm"] / length - 1.0, foot_error=r["foot_diameter_mm"] / foot - 1.0)
+            rows.append(r)
+            print(f"{metal:9s} {args.label:12s} D0/{n:<3d} L {r['final_length_mm']:.3f} mm ({100 * r['length_error']:+.1f}%)  "
+                  f"D {r['foot_diameter_mm']:.3f} mm ({100 * r['foot_error']:+.1f}%)  plastic {r['plastic_fraction']:.3f}  "
+                  f"numerical {r['numerical_fraction']:.3f}  {r['wall_time_s']:.1f} s", flush=True)
+        mine = [r for r in rows if r["metal"] == metal and r["variant"] == args.label]
+        if len(mine) >= 3:
+            h = [r["dx_mm"] for r in mine[-3:]]
+            for key, ref in (("final_length_mm", length), ("foot_diameter_mm", foot)):
+                f0, p = richardson(h, [r[key] for r in mine[-3:]])
+                print(f"{metal:9s} {args.label:12s} extrapolated {key}: {f0:.3f} mm ({100 * (f0 / ref - 1):+.1f}% of "
+                      f"{ref} mm, {source}), order {p:.2f}")
+                rows.append({"metal": metal, "variant": args.label, "divisions": "extrapolated", key: f0,
+                             "length_error" if key == "final_length_mm" else "foot_error": f0 / ref - 1.0})
+    path = os.path.join(args.out, f"taylor-{args.label}.csv")
+    keys = ["metal", "variant", "divisions", "dx_mm", "particles", "steps", "wall_time_s", "final_length_mm",
+            "length_error", "foot_diameter_mm", "foot_error", "plastic_fraction", "viscous_fraction",
+            "numerical_fraction", "friction_fraction"]
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=keys, extrasaction="ignore")
+        w.writeheader()
+        w.writerows(rows)
+    print("wrote", path)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

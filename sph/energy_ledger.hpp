@@ -1,0 +1,43 @@
+#pragma once
+// The target's energy ledger: where the energy went, term by term (docs/energy.md).
+//
+// The energy equation (sph/pair_terms.hpp) books every increment of e into one of four works, so
+//   internal = volumetric_work + deviatoric_work + viscous_heat + artificial_stress_work
+// holds to round-off (booking_error). The deviatoric work is then split by state: what is stored
+// elastically now, what plastic flow dissipated, and what failure released; the remainder
+// (constitutive_residual) is the time-integration error of the constitutive update, which a
+// consistent scheme keeps at O(dt^2) and which is negative where plastic work or stored energy
+// has been booked that no work paid for.
+//
+// Units: J (J/m in 2D). Works are accumulated since the start; kinetic, internal and
+// elastic_deviatoric are current values.
+namespace grit::sph {
+
+struct TargetEnergy {
+  double kinetic = 0.0;                 // sum m v^2 / 2 (half-step velocities)
+  double internal = 0.0;                // sum m e
+  double volumetric_work = 0.0;         // pressure work: the EOS's stored (and thermal-pressure) energy
+  double deviatoric_work = 0.0;         // deviatoric stress work
+  double elastic_deviatoric = 0.0;      // sum m s:s / (4 G rho) of intact particles: stored now
+  double plastic_work = 0.0;            // sum m int sigma_y depsp / rho
+  double fracture_energy = 0.0;         // elastic deviatoric energy of particles when they failed
+  double viscous_heat = 0.0;            // artificial viscosity: numerical dissipation
+  double artificial_stress_work = 0.0;  // artificial stress: numerical
+  double xsph_work = 0.0;               // forces' work on the XSPH motion correction: not in e, numerical
+
+  double booking_error() const {
+    return internal - (volumetric_work + deviatoric_work + viscous_heat + artificial_stress_work);
+  }
+  double constitutive_residual() const { return deviatoric_work - elastic_deviatoric - plastic_work - fracture_energy; }
+
+  TargetEnergy& operator+=(const TargetEnergy& o) {
+    kinetic += o.kinetic, internal += o.internal;
+    volumetric_work += o.volumetric_work, deviatoric_work += o.deviatoric_work;
+    elastic_deviatoric += o.elastic_deviatoric, plastic_work += o.plastic_work;
+    fracture_energy += o.fracture_energy, viscous_heat += o.viscous_heat;
+    artificial_stress_work += o.artificial_stress_work, xsph_work += o.xsph_work;
+    return *this;
+  }
+};
+
+}  // namespace grit::sph

@@ -1,0 +1,208 @@
+// The energy ledger (sph/energy_ledger.hpp): every increment of internal energy is booked on one
+// line, and each line holds what physics puts there on cases where it is known.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "models.hpp"
+#include "sph/constitutive/materials.hpp"
+#include "sph/viscosity_switch.hpp"
+
+using namespace grit::sph;
+
+namespace {
+
+constexpr double dx = 1e-4;
+
+template <int D>
+Particles<D> shaken(int cells, double speed) {
+  Particles<D> p = lattice_block<D>(Vec<D>::Zero(), Vec<D>::Constant(cells * dx), dx, 2700.0);
+  const double L = cells * dx;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec<D> x = p.position[i] / L;
+    // A smooth, non-symmetric velocity field with shear, compression and rotation.
+    p.velocity[i][0] = speed * std::sin(3.1 * x[1] + 0.4) * std::cos(2.3 * x[0]);
+    p.velocity[i][1] = speed * std::cos(2.7 * x[0] - 0.2) + 0.3 * speed * x[1];
+    if constexpr (D == 3) p.velocity[i][2] = -speed * std::sin(1.9 * x[2] + x[0]);
+  }
+  return p;
+}
+
+TargetModel aluminium(const Effects& effects) {
+  TargetModel model = test_models::elastic_model(2700.0, 68.9e9, 0.33, dx);
+  const Material al = al6061_t6();
+  model.material.eos = al.eos;
+  model.material.flow = al.flow;
+  model.material.damage = al.damage;
+  model.material.specific_heat = al.specific_heat;
+  model.effects = effects;
+  return model;
+}
+
+Effects everything() {
+  Effects e;
+  e.plasticity = e.damage = e.thermal_softening = true;
+  e.artificial_viscosity = e.artificial_stress = e.kernel_gradient_correction = true;
+  return e;
+}
+
+// Booking: internal = volumetric + deviatoric + viscous + artificial stress, each step's share added
+// with the same dt as e itself, so the sums differ by the rounding of their additions only.
+template <int D>
+void expect_every_increment_booked(int cells, int steps) {
+  Target<D> t(aluminium(everything()), shaken<D>(cells, 60.0));
+  const double e0 = t.kinetic_energy();
+  for (int s = 0; s < steps; ++s) t.step();
+  const TargetEnergy e = t.energy();
+  EXPECT_LT(std::abs(e.booking_error()), 1e-11 * e0) << e.booking_error();
+  // Every line took part: the block yields, heats viscously and carries artificial stress.
+  EXPECT_GT(e.plastic_work, 1e-3 * e0);
+  EXPECT_GT(e.viscous_heat, 1e-3 * e0);
+  EXPECT_NE(e.artificial_stress_work, 0.0);
+  EXPECT_LT(std::abs(e.kinetic + e.internal - e0), 1e-10 * e0);
+}
+
+}  // namespace
+
+TEST(EnergyLedger, EveryIncrementOfInternalEnergyIsBooked2D) { expect_every_increment_booked<2>(24, 300); }
+TEST(EnergyLedger, EveryIncrementOfInternalEnergyIsBooked3D) { expect_every_increment_booked<3>(9, 120); }
+
+// An elastic block (no plasticity, no viscosity): no plastic work and no dissipation is booked, and
+// the deviatoric work is what the deviator stores, s:s / (4 G rho), up to the time discretisation.
+TEST(EnergyLedger, ElasticDeviatoricWorkIsStored) {
+  auto run = [](double cfl) {
+    TargetModel model = test_models::elastic_model(2700.0, 68.9e9, 0.33, dx);
+    model.numerics.cfl = cfl;
+    Target<2> t(model, shaken<2>(24, 5.0));
+    while (t.time() < 3e-6) t.step(3e-6 - t.time());
+    return t.energy();
+  };
+  const TargetEnergy coarse = run(0.2), fine = run(0.1);
+  EXPECT_EQ(fine.plastic_work, 0.0);
+  EXPECT_EQ(fine.viscous_heat, 0.0);
+  EXPECT_GT(fine.deviatoric_work, 0.0);
+  std::printf("deviatoric work %.6e J/m, stored %.6e, residual %.3e (cfl 0.2: %.3e)\n", fine.deviatoric_work,
+              fine.elastic_deviatoric, fine.constitutive_residual(), coarse.constitutive_residual());
+  // First order in dt, as the pressure work below; 1% at cfl 0.1 here.
+  EXPECT_LT(std::abs(fine.constitutive_residual()), 1e-2 * fine.deviatoric_work);
+  EXPECT_LT(std::abs(fine.constitutive_residual()), std::abs(coarse.constitutive_residual()) / 1.6);
+}
+
+// A fluid (no strength) with a linear EOS whose two halves collide: the pressure work is the EOS's
+// stored compression energy sum m e_c(rho), and the artificial viscosity is the only dissipation:
+// the initial kinetic energy is the kinetic energy, the stored energy and the viscous heat.
+TEST(EnergyLedger, ViscosityIsTheOnlyDissipationOfAFluidCollision) {
+  auto run = [](bool viscosity, double cfl) {
+    TargetModel model = test_models::elastic_model(2700.0, 68.9e9, 0.33, dx);
+    model.effects.elasticity = false;
+    model.effects.artificial_viscosity = viscosity;
+    model.numerics.cfl = cfl;
+    Particles<2> p = lattice_block<2>(Vec<2>::Zero(), Vec<2>(40 * dx, 16 * dx), dx, 2700.0);
+    for (std::size_t i = 0; i < p.size(); ++i) p.velocity[i] = Vec<2>(p.position[i].x() < 20 * dx ? 30.0 : -30.0, 0.0);
+    Target<2> t(model, std::move(p));
+    const double e0 = t.kinetic_energy();
+    while (t.time() < 0.5e-6) t.step(0.5e-6 - t.time());
+    const auto& eos = std::get<LinearEos>(t.model().material.eos);
+    double stored = 0.0;
+    for (std::size_t i = 0; i < t.particles().size(); ++i)
+      stored += t.particles().mass[i] * eos.compression_energy(t.particles().density[i]);
+    return std::tuple{t.energy(), stored, e0};
+  };
+  for (bool viscosity : {false, true}) {
+    const auto [e, stored, e0] = run(viscosity, 0.1);
+    const auto [coarse, coarse_stored, coarse_e0] = run(viscosity, 0.2);
+    SCOPED_TRACE(viscosity ? "with viscosity" : "without viscosity");
+    EXPECT_GT(e.volumetric_work, 0.05 * e0);  // the collision compressed the halves
+    EXPECT_LT(std::abs(e.kinetic + e.volumetric_work + e.viscous_heat - e0), 1e-10 * e0);
+    // The booked pressure work is the EOS's state function up to the time discretisation, which is
+    // first order: the energy equation's Lbar at x^n and the continuity equation's L at x^n share
+    // v^{n+1/2}, but the next step's Lbar sees it at x^{n+1}. Halving dt must halve the mismatch.
+    const double mismatch = std::abs(e.volumetric_work - stored), coarse_mismatch = std::abs(coarse.volumetric_work - coarse_stored);
+    std::printf("pressure work %.6e J/m, stored %.6e (mismatch %.3e; cfl 0.2: %.3e), viscous heat %.4e of %.4e\n",
+                e.volumetric_work, stored, mismatch, coarse_mismatch, e.viscous_heat, e0);
+    EXPECT_LT(mismatch, 1e-2 * e.volumetric_work);
+    EXPECT_LT(mismatch, coarse_mismatch / 1.6);
+    if (viscosity) EXPECT_GT(e.viscous_heat, 1e-3 * e0);
+    else EXPECT_EQ(e.viscous_heat, 0.0);
+  }
+}
+
+// Thermodynamic consistency with KGC: each particle's energy comes from its own stress on the strain
+// rate its constitutive update uses, so the plastic work it books is paid for by its own deviatoric
+// work, and no particle's internal energy goes negative.
+TEST(EnergyLedger, PlasticWorkIsPaidForParticleByParticleWithKgc) {
+  Effects fx;
+  fx.plasticity = fx.artificial_viscosity = fx.kernel_gradient_correction = true;
+  Target<2> t(aluminium(fx), shaken<2>(24, 80.0));
+  const double e0 = t.kinetic_energy();
+  for (int s = 0; s < 400; ++s) t.step();
+  const TargetEnergy e = t.energy();
+  ASSERT_GT(e.plastic_work, 0.01 * e0);
+  EXPECT_LT(e.plastic_work + e.elastic_deviatoric, e.deviatoric_work * (1.0 + 1e-2));
+  const auto& p = t.particles();
+  double lowest = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) lowest = std::min(lowest, p.specific_internal_energy[i]);
+  std::printf("plastic %.4e, stored %.4e, deviatoric work %.4e J/m; lowest e %.3e J/kg of mean %.3e\n",
+              e.plastic_work, e.elastic_deviatoric, e.deviatoric_work, lowest, e0 / t.mass());
+  EXPECT_GT(lowest, -1e-3 * e0 / t.mass());
+}
+
+// KGC's momentum equation is the adjoint of the corrected velocity gradient, which is exact for a
+// rigid rotation: a spinning, stressed block keeps its angular momentum to round-off.
+TEST(EnergyLedger, KgcConservesAngularMomentum) {
+  TargetModel model = test_models::elastic_model(2700.0, 68.9e9, 0.33, dx);
+  model.effects.kernel_gradient_correction = true;
+  model.numerics.kgc_min_fill = model.numerics.kgc_min_conditioning = 0.0;  // every particle corrected
+  Particles<2> p = shaken<2>(20, 5.0);
+  for (std::size_t i = 0; i < p.size(); ++i) p.velocity[i] += 2e4 * Vec<2>(-p.position[i].y(), p.position[i].x());
+  Target<2> t(model, std::move(p));
+  auto angular = [&] {
+    double l = 0.0, scale = 0.0;
+    for (std::size_t i = 0; i < t.particles().size(); ++i) {
+      const Vec<2>& x = t.particles().position[i];
+      const Vec<2>& v = t.particles().velocity[i];
+      l += t.particles().mass[i] * (x.x() * v.y() - x.y() * v.x());
+      scale += t.particles().mass[i] * x.norm() * v.norm();
+    }
+    return std::pair{l, scale};
+  };
+  const auto [l0, scale] = angular();
+  for (int s = 0; s < 200; ++s) t.step();
+  EXPECT_EQ(t.kgc_fallbacks(), 0u);
+  EXPECT_LT(std::abs(angular().first - l0), 1e-12 * scale) << angular().first - l0;
+}
+
+// Balsara's factor: ~1 in pure compression, ~0 in rotation and in isochoric (plastic) shear.
+TEST(ViscositySwitch, BalsaraFactorSeparatesCompressionFromShearAndRotation) {
+  const double c = 5000.0, h = 1.3e-4;
+  Mat<2> compression = -1e6 * Mat<2>::Identity(), rotation, shear, isochoric;
+  rotation << 0.0, -1e5, 1e5, 0.0;
+  shear << 0.0, 1e5, 0.0, 0.0;
+  isochoric << -1e5, 0.0, 0.0, 1e5;
+  EXPECT_GT(balsara_factor<2>(compression, c, h), 0.99);
+  EXPECT_LT(balsara_factor<2>(rotation, c, h), 1e-3);
+  EXPECT_LT(balsara_factor<2>(shear, c, h), 1e-3);
+  EXPECT_LT(balsara_factor<2>(isochoric, c, h), 1e-3);
+  EXPECT_EQ(balsara_factor<2>(Mat<2>::Zero(), c, h), 0.0);
+}
+
+// Morris-Monaghan: at rest f decays to f_min as the explicit step of df/dt = -(f - f_min) l c / h
+// gives it; in compression it rises towards 1.
+TEST(ViscositySwitch, MorrisMonaghanDecaysAtRestAndRisesInCompression) {
+  PairSettings s;
+  s.smoothing_length = 1.3e-4;
+  s.viscosity_switch = ViscositySwitch::morris_monaghan;
+  Particles<2> p;
+  p.add(Vec<2>::Zero(), Vec<2>::Zero(), 1.0, 2700.0);
+  p.sound_speed = {5000.0};
+  p.viscosity_switch = {1.0};
+  p.velocity_gradient = {Mat<2>::Zero()};
+  const double dt = 1e-9, k = s.viscosity_decay * 5000.0 / s.smoothing_length;
+  for (int n = 0; n < 50; ++n) update_viscosity_switch(p, s, dt);
+  EXPECT_NEAR(p.viscosity_switch[0], s.viscosity_minimum + (1.0 - s.viscosity_minimum) * std::pow(1.0 - k * dt, 50),
+              1e-12);
+  p.velocity_gradient[0] = -1e6 * Mat<2>::Identity();  // div v = -2e6 /s: source 2e6 (1 - f) against decay k
+  for (int n = 0; n < 2000; ++n) update_viscosity_switch(p, s, dt);
+  const double source = 2e6, steady = (source + k * s.viscosity_minimum) / (source + k);
+  EXPECT_NEAR(p.viscosity_switch[0], steady, 1e-6);
+}
