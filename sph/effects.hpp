@@ -48,7 +48,7 @@ struct Numerics {
   double acceleration_factor = 0.25;             // dt <= factor sqrt(h / |a|)
   double viscosity_alpha = 1.0;                  // Monaghan alpha (linear term)
   double viscosity_beta = 1.0;                   // Monaghan beta (quadratic term)
-  ViscositySwitch viscosity_switch = ViscositySwitch::none;
+  ViscositySwitch viscosity_switch = ViscositySwitch::balsara;  // docs/energy.md: the measured choice
   double viscosity_minimum = 0.1;  // f_min of morris_monaghan (alpha_min / alpha)
   double viscosity_decay = 0.2;    // l of morris_monaghan: f decays over h / (l c)
   double xsph_epsilon = 0.5;

@@ -30,7 +30,7 @@ struct PairSettings {
   double smoothing_length = 0.0;
   bool viscosity = false;
   double alpha = 1.0, beta = 1.0;
-  ViscositySwitch viscosity_switch = ViscositySwitch::none;
+  ViscositySwitch viscosity_switch = ViscositySwitch::balsara;
   double viscosity_minimum = 0.1, viscosity_decay = 0.2;  // morris_monaghan's f_min and l
   double stress_exponent = 4.0;        // n of the artificial stress factor f^n
   double reference_kernel_value = 1.0; // W(dx, h) for f_ij = W(r)/W(dx)

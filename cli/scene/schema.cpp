@@ -608,7 +608,7 @@ std::vector<KeySpec> build_schema() {
           .with({"artificial_viscosity"})
           .doc("Monaghan artificial viscosity, quadratic term."));
   add(Key("numerics.viscosity_switch", T::string)
-          .def("\"none\"")
+          .def("\"balsara\"")
           .one_of({"none", "balsara", "morris_monaghan"})
           .with({"artificial_viscosity"})
           .doc("Where the artificial viscosity acts: everywhere (none), scaled by the volumetric part of the "

@@ -96,6 +96,7 @@ TEST(EnergyLedger, ViscosityIsTheOnlyDissipationOfAFluidCollision) {
     TargetModel model = test_models::elastic_model(2700.0, 68.9e9, 0.33, dx);
     model.effects.elasticity = false;
     model.effects.artificial_viscosity = viscosity;
+    model.numerics.viscosity_switch = ViscositySwitch::none;  // the plain viscosity: a known dissipation
     model.numerics.cfl = cfl;
     Particles<2> p = lattice_block<2>(Vec<2>::Zero(), Vec<2>(40 * dx, 16 * dx), dx, 2700.0);
     for (std::size_t i = 0; i < p.size(); ++i) p.velocity[i] = Vec<2>(p.position[i].x() < 20 * dx ? 30.0 : -30.0, 0.0);

@@ -35,6 +35,10 @@ double plate_period(int layers) {
   model.effects.artificial_viscosity = true;
   model.numerics.viscosity_alpha = 0.1;  // light damping: the period, not the decay, is measured
   model.numerics.viscosity_beta = 0.0;
+  // Here the viscosity is there to damp the lattice's high-frequency noise, which is not volumetric:
+  // the Balsara switch would let it through and the zero crossings below would be read off the noise
+  // (measured: 12 layers 0.219 s, 14% under theory). So the plain viscosity, as Gray et al. ran it.
+  model.numerics.viscosity_switch = ViscositySwitch::none;
   const double clamp = 4 * dx;
   auto p = lattice_block<2>(Vec<2>(-clamp, -H / 2), Vec<2>(L, H / 2), dx, rho,
                             [&](const Vec<2>& x) { return x[0] < 0.0 ? Motion::clamped : Motion::free; });
