@@ -43,16 +43,27 @@ def read(out):
 
 
 def richardson(h, f):
-    """Extrapolates f(h) = f0 + c h^p from three spacings (p from the data when the changes are
-    monotone and shrink; else first order from the two finest). Returns (f0, p)."""
+    """Extrapolates f(h) = f0 + c h^p from three spacings (any ratios): p solves
+    (f1 - f2) / (f2 - f3) = (h1^p - h2^p) / (h2^p - h3^p) when the changes have one sign and shrink;
+    otherwise p = 1 from the two finest (the scheme's nominal order). Returns (f0, p, converging)."""
     (h1, f1), (h2, f2), (h3, f3) = sorted(zip(h, f), reverse=True)  # coarse to fine
     d12, d23 = f1 - f2, f2 - f3
-    r = h1 / h2
-    if d12 != 0 and d23 != 0 and d23 / d12 > 0 and abs(d23) < abs(d12) and abs(h2 / h3 - r) < 1e-9 * r:
-        p = math.log(d12 / d23) / math.log(r)
-        return f3 - d23 / (r ** p - 1.0), p
+    converging = d12 != 0 and d23 != 0 and d23 / d12 > 0 and abs(d23 / (h2 - h3)) < abs(d12 / (h1 - h2))
     p = 1.0
-    return f3 - d23 / (h2 / h3 - 1.0), p
+    if converging:
+        ratio = lambda q: (h1 ** q - h2 ** q) / (h2 ** q - h3 ** q)
+        lo, hi = 0.05, 6.0
+        target = d12 / d23
+        if (ratio(lo) - target) * (ratio(hi) - target) < 0:
+            for _ in range(100):
+                mid = 0.5 * (lo + hi)
+                if (ratio(lo) - target) * (ratio(mid) - target) <= 0:
+                    hi = mid
+                else:
+                    lo = mid
+            p = 0.5 * (lo + hi)
+    c = d23 / (h2 ** p - h3 ** p)
+    return f3 - c * h3 ** p, p, converging
 
 
 def main():
@@ -88,9 +99,9 @@ def main():
         if len(mine) >= 3:
             h = [r["dx_mm"] for r in mine[-3:]]
             for key, ref in (("final_length_mm", length), ("foot_diameter_mm", foot)):
-                f0, p = richardson(h, [r[key] for r in mine[-3:]])
+                f0, p, converging = richardson(h, [r[key] for r in mine[-3:]])
                 print(f"{metal:9s} {args.label:12s} extrapolated {key}: {f0:.3f} mm ({100 * (f0 / ref - 1):+.1f}% of "
-                      f"{ref} mm, {source}), order {p:.2f}")
+                      f"{ref} mm, {source}), order {p:.2f}{'' if converging else ' (NOT converging: changes do not shrink)'}")
                 rows.append({"metal": metal, "variant": args.label, "divisions": "extrapolated", key: f0,
                              "length_error" if key == "final_length_mm" else "foot_error": f0 / ref - 1.0})
     path = os.path.join(args.out, f"taylor-{args.label}.csv")

@@ -5,7 +5,7 @@
 // each pair force once (for j > i) and mirrors it, and leaves the pair's viscous pressure Pi_ij and
 // artificial-stress factor f_ij^n for the rates pass, which books their work.
 //
-// Memory: D + 1 doubles (+1 with viscosity, +1 with artificial stress) and a 4-byte index per
+// Memory: D + 2 doubles (+1 with artificial stress) and a 4-byte index per
 // neighbour-list entry, plus a few per-particle arrays. numerics.pair_cache = false drops it and every
 // pass recomputes what it needs: the same arithmetic on the same inputs, so the results are
 // bit-identical either way (tests/sph/test_pair_cache.cpp) and only the cost differs.
@@ -18,12 +18,16 @@
 
 namespace grit::sph {
 
+// A pair's force A_ij grad_i W_ij (head<D>, m^(D+2)/(kg s^2): times m_j, m/s^2) and its viscous
+// pressure Pi_ij ([D], m^5/(kg s^2); 0 without viscosity), side by side.
+template <int D>
+using PairTerm = Eigen::Matrix<double, D + 1, 1>;
+
 template <int D>
 struct PairCache {
   // Per neighbour-list entry (NeighbourGrid::first_entry(i) + k for the k-th neighbour of i).
   std::vector<double> gradient_factor;  // W'(r)/r, 1/m^(D+2); exactly 0 at r = 0 and beyond the support
-  Array<Vec<D>> pair_force;             // A_ij grad_i W_ij of the momentum pass (times m_j: m/s^2)
-  std::vector<double> viscous_pressure; // Pi_ij of the momentum pass, m^5/(kg s^2) (with viscosity)
+  Array<PairTerm<D>> pair_term;         // the momentum pass's force and viscous pressure
   std::vector<double> stress_factor;    // f_ij^n of the artificial stress (with artificial stress)
   // The entry of the same pair in the other particle's list (j's entry for i), for the lists of
   // NeighbourGrid build `reverse_generation`: the momentum pass assembles each pair force once.
@@ -41,8 +45,8 @@ struct PairCache {
 
   std::size_t bytes() const {
     return reverse_entry.capacity() * sizeof(std::uint32_t) +
-           (gradient_factor.capacity() + viscous_pressure.capacity() + stress_factor.capacity()) * sizeof(double) +
-           pair_force.capacity() * sizeof(Vec<D>) + stress_term.capacity() * sizeof(Mat<D>) +
+           (gradient_factor.capacity() + stress_factor.capacity()) * sizeof(double) +
+           pair_term.capacity() * sizeof(PairTerm<D>) + stress_term.capacity() * sizeof(Mat<D>) +
            (half_velocity.capacity() + mean_velocity.capacity()) * sizeof(Vec<D>);
   }
 };

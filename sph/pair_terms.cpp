@@ -124,8 +124,9 @@ void momentum_direct(Particles<D>& p, const NeighbourGrid<D>& grid, const PairSe
 // With a cache: each pair force once. f_ji = -f_ij to the bit (the bracket is a sum of the same
 // terms; g_ji = -g_ij: the same products of negated separations), so the first pass assembles the
 // pairs j > i, and the second sums every particle's entries in list order, negating the mirrored
-// ones, which is the direct pass's sum exactly. Both passes leave every entry's factor, force,
-// Pi_ij and f_ij^n in the cache for the rates pass.
+// ones, which is the direct pass's sum exactly. Both passes leave every entry's factor, force
+// and Pi_ij (side by side: the mirror reads both with one access) and f_ij^n in the cache for the
+// rates pass.
 template <int D, class K, bool kCorrected>
 void momentum_cached(Particles<D>& p, const NeighbourGrid<D>& grid, const PairSettings& s, PairCache<D>& cache) {
   const PairContext<D, K, kCorrected> c(p, s);
@@ -133,13 +134,11 @@ void momentum_cached(Particles<D>& p, const NeighbourGrid<D>& grid, const PairSe
   update_reverse_entries(grid, cache);
   cache.stress_term.resize(n);
   cache.gradient_factor.resize(grid.pair_count());
-  cache.pair_force.resize(grid.pair_count());
-  cache.viscous_pressure.resize(c.viscosity ? grid.pair_count() : 0);
+  cache.pair_term.resize(grid.pair_count());
   cache.stress_factor.resize(c.art_stress ? grid.pair_count() : 0);
   Mat<D>* T = cache.stress_term.data();
   double* factor = cache.gradient_factor.data();
-  Vec<D>* force = cache.pair_force.data();
-  double* visc = cache.viscous_pressure.data();
+  PairTerm<D>* term = cache.pair_term.data();
   double* sf = cache.stress_factor.data();
   const std::uint32_t* reverse = cache.reverse_entry.data();
   const bool factors_ready = cache.factors_ready;
@@ -162,9 +161,10 @@ void momentum_cached(Particles<D>& p, const NeighbourGrid<D>& grid, const PairSe
       else
         factor[e] = w = c.gradient_factor(r2);
       if (w == 0.0) continue;
-      const double pi = c.viscosity ? (visc[e] = c.viscous_pressure(i, j, xij)) : 0.0;
+      const double pi = c.viscosity ? c.viscous_pressure(i, j, xij) : 0.0;
       const double fn = c.art_stress ? (sf[e] = c.stress_factor(r2)) : 0.0;
-      force[e] = c.force_term(i, j, T[i], T[j], pi, fn, w * xij);
+      term[e].template head<D>() = c.force_term(i, j, T[i], T[j], pi, fn, w * xij);
+      term[e][D] = pi;
     }
   }
 #pragma omp parallel for schedule(static)
@@ -178,11 +178,12 @@ void momentum_cached(Particles<D>& p, const NeighbourGrid<D>& grid, const PairSe
       if (j < i && !factors_ready) factor[e] = factor[reverse[e]];
       if (factor[e] == 0.0) continue;
       if (j < i) {
-        force[e] = -force[reverse[e]];
-        if (c.viscosity) visc[e] = visc[reverse[e]];
+        const PairTerm<D>& mirror = term[reverse[e]];
+        term[e].template head<D>() = -mirror.template head<D>();
+        term[e][D] = mirror[D];
         if (c.art_stress) sf[e] = sf[reverse[e]];
       }
-      a.noalias() += p.mass[j] * force[e];
+      a.noalias() += p.mass[j] * term[e].template head<D>();
     }
     p.acceleration[i] = a;
   }
@@ -213,7 +214,7 @@ void rates(Particles<D>& p, const NeighbourGrid<D>& grid, const PairSettings& s,
   const bool xsph = !p.xsph_velocity.empty();
   const LedgerFields ledger(p);
   const double* factor = nullptr;
-  const double* visc = nullptr;
+  const PairTerm<D>* term = nullptr;
   const double* sf = nullptr;
   const Vec<D>* v_half = nullptr;
   const Vec<D>* v_mean = nullptr;
@@ -228,7 +229,7 @@ void rates(Particles<D>& p, const NeighbourGrid<D>& grid, const PairSettings& s,
       vm[i] = p.velocity[i] + 0.5 * dt * p.acceleration[i];
     }
     factor = cache->gradient_factor.data();
-    visc = cache->viscous_pressure.data();
+    term = cache->pair_term.data();
     sf = cache->stress_factor.data();
     v_half = vh;
     v_mean = vm;
@@ -257,7 +258,7 @@ void rates(Particles<D>& p, const NeighbourGrid<D>& grid, const PairSettings& s,
       G_half.noalias() += (p.mass[j] * vij_half) * grad.transpose();
       G_bar.noalias() += (p.mass[j] * vij_bar) * grad.transpose();
       if (c.viscosity) {
-        const double pi = kCached ? visc[e0 + k] : c.viscous_pressure(i, j, xij);
+        const double pi = kCached ? term[e0 + k][D] : c.viscous_pressure(i, j, xij);
         heat += p.mass[j] * pi * vij_bar.dot(grad);
       }
       if (c.art_stress) {

@@ -4,12 +4,12 @@ target_compile_definitions(test_run PRIVATE GRIT_TEST_SCENE="${CMAKE_CURRENT_SOU
 
 # The verification cases (docs/verification-cases.md): coarse and quick, and at the shipped
 # resolution (minutes: ctest -L long).
-grit_test(test_verification_cases SOURCES test_verification_cases.cpp LIBS grit_app)
+grit_test(test_verification_cases SOURCES test_verification_cases.cpp LIBS grit_app grit_compare)
 target_compile_definitions(test_verification_cases PRIVATE GRIT_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
-grit_test(test_verification_cases_long SOURCES test_verification_cases_long.cpp LIBS grit_app LABELS long)
+grit_test(test_verification_cases_long SOURCES test_verification_cases_long.cpp LIBS grit_app grit_compare LABELS long)
 target_compile_definitions(test_verification_cases_long PRIVATE GRIT_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
 
 # The energy ledger on the coupled impact of issue 15 (docs/energy.md).
-grit_test(test_energy_cases SOURCES test_energy_cases.cpp LIBS grit_app)
+grit_test(test_energy_cases SOURCES test_energy_cases.cpp LIBS grit_app grit_compare)
 target_compile_definitions(test_energy_cases PRIVATE GRIT_CASES_DIR="${PROJECT_SOURCE_DIR}/cases"
   GRIT_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

@@ -15,3 +15,9 @@ TEST(VerificationCases, TaylorBarShortensAndSpreadsCoarse) {
   const TaylorRun r = run_taylor({"target.resolution=1.27e-3", "end.time=30e-6"});
   expect_taylor_bar(r);
 }
+
+// The aluminium bar (Wilkins & Guinan 1973, 373 m/s), as coarse.
+TEST(VerificationCases, TaylorBarAluminiumShortensAndSpreadsCoarse) {
+  const TaylorRun r = run_taylor({"target.resolution=1.27e-3", "end.time=30e-6"}, "taylor_bar_al6061_3d.toml");
+  expect_taylor_bar(r, 373.0);
+}

@@ -8,9 +8,11 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <vector>
 
+#include "cli/compare/reference_table.hpp"
 #include "cli/scene/scene.hpp"
 #include "cli/scene/target_builder.hpp"
 #include "coupling/world.hpp"
@@ -122,8 +124,9 @@ struct TaylorRun {
   bool finite = true;
 };
 
-inline TaylorRun run_taylor(std::vector<std::string> overrides) {
-  const scene::Scene sc = scene::load_scene(std::string(GRIT_CASES_DIR) + "/taylor_bar_copper_3d.toml", overrides);
+// scene: a Taylor scene of cases/ (the copper bar by default).
+inline TaylorRun run_taylor(std::vector<std::string> overrides, const std::string& scene = "taylor_bar_copper_3d.toml") {
+  const scene::Scene sc = scene::load_scene(std::string(GRIT_CASES_DIR) + "/" + scene, overrides);
   coupling::World<3> world = make_world<3>(sc);
   const auto& p = world.target().particles();
   TaylorRun r;
@@ -148,12 +151,22 @@ inline TaylorRun run_taylor(std::vector<std::string> overrides) {
   return r;
 }
 
-inline void expect_taylor_bar(const TaylorRun& r) {
+// A row of a reference table of cases/reference/ (its value in the table's unit).
+inline double reference_value(const std::string& table, const std::string& quantity) {
+  const compare::ReferenceTable t = compare::read_reference_table(std::string(GRIT_CASES_DIR) + "/reference/" + table);
+  for (const compare::ReferenceRow& row : t.rows)
+    if (row.quantity->name == quantity) return row.value;
+  ADD_FAILURE() << table << " has no row " << quantity;
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+// impact_speed: m/s, for the bound on how far the far end can have come down.
+inline void expect_taylor_bar(const TaylorRun& r, double impact_speed = 190.0) {
   EXPECT_TRUE(r.finite);
   EXPECT_EQ(r.extent.particles, r.particles) << "debris broke off the bar";
   // Shorter, with its far end (at L0 at t = 0) lowered by less than 190 m/s could take it.
   EXPECT_LT(r.extent.size().y(), r.length0 - 2 * r.dx);
-  EXPECT_GT(r.extent.upper.y(), r.length0 - 190.0 * r.time);
+  EXPECT_GT(r.extent.upper.y(), r.length0 - impact_speed * r.time);
   // Wider at the foot by more than one lattice spacing on each side.
   EXPECT_GT(2 * r.extent.end_radius, r.diameter0 + 2 * r.dx);
   // The penalty keeps the particle centres above the wall: the contact force per particle k delta

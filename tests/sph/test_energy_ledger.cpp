@@ -16,16 +16,7 @@ constexpr double dx = 1e-4;
 
 template <int D>
 Particles<D> shaken(int cells, double speed) {
-  Particles<D> p = lattice_block<D>(Vec<D>::Zero(), Vec<D>::Constant(cells * dx), dx, 2700.0);
-  const double L = cells * dx;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const Vec<D> x = p.position[i] / L;
-    // A smooth, non-symmetric velocity field with shear, compression and rotation.
-    p.velocity[i][0] = speed * std::sin(3.1 * x[1] + 0.4) * std::cos(2.3 * x[0]);
-    p.velocity[i][1] = speed * std::cos(2.7 * x[0] - 0.2) + 0.3 * speed * x[1];
-    if constexpr (D == 3) p.velocity[i][2] = -speed * std::sin(1.9 * x[2] + x[0]);
-  }
-  return p;
+  return test_models::shaken_block<D>(cells, dx, speed);
 }
 
 TargetModel aluminium(const Effects& effects) {
