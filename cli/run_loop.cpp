@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <string_view>
 #include <type_traits>
 
 #include "cli/output/pack.hpp"
@@ -139,13 +141,11 @@ void write_sample(output::Recorder& rec, const coupling::World<D>& world, const 
   rec.append_series("energy/collision_loss", e.collision_loss, J);
   rec.append_series("energy/balance_error", e.balance_error(), J);
   const sph::TargetEnergy& t = e.target;
-  rec.append_series("energy/volumetric_work", t.volumetric_work, J);
-  rec.append_series("energy/deviatoric_work", t.deviatoric_work, J);
-  rec.append_series("energy/elastic_deviatoric", t.elastic_deviatoric, J);
-  rec.append_series("energy/fracture_energy", t.fracture_energy, J);
-  rec.append_series("energy/viscous_heat", t.viscous_heat, J);
-  rec.append_series("energy/artificial_stress_work", t.artificial_stress_work, J);
-  rec.append_series("energy/xsph_work", t.xsph_work, J);
+  // kinetic, internal and plastic_work are written above under their budget names.
+  for (const auto& line : sph::TargetEnergy::lines)
+    if (std::string_view(line.name) != "kinetic" && std::string_view(line.name) != "internal" &&
+        std::string_view(line.name) != "plastic_work")
+      rec.append_series(std::string("energy/") + line.name, t.*line.value, J);
   rec.append_series("energy/constitutive_residual", t.constitutive_residual(), J);
   rec.append_series("energy/numerical_dissipation", e.numerical_dissipation(), J);
   rec.append_series("contact/pairs", static_cast<double>(world.contact().pairs().size()), "1");

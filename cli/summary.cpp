@@ -171,11 +171,7 @@ void write_summary(const std::filesystem::path& path, const Summary& s) {
   j.member("balance_error", e.balance_error()).member("contact_error", e.contact_error());
   const sph::TargetEnergy& t = e.target;
   j.key("target").begin_object();
-  j.member("kinetic", t.kinetic).member("internal", t.internal);
-  j.member("volumetric_work", t.volumetric_work).member("deviatoric_work", t.deviatoric_work);
-  j.member("elastic_deviatoric", t.elastic_deviatoric).member("plastic_work", t.plastic_work);
-  j.member("fracture_energy", t.fracture_energy).member("viscous_heat", t.viscous_heat);
-  j.member("artificial_stress_work", t.artificial_stress_work).member("xsph_work", t.xsph_work);
+  for (const auto& line : sph::TargetEnergy::lines) j.member(line.name, t.*line.value);
   j.member("constitutive_residual", t.constitutive_residual()).member("booking_error", t.booking_error());
   j.end_object();
   j.member("numerical_dissipation", e.numerical_dissipation());
@@ -290,17 +286,7 @@ Summary parse_summary(std::string_view json, const std::string& origin) {
     if (e.find("collision_loss")) b.collision_loss = e.number("collision_loss");  // absent before collisions
     if (e.find("target")) {  // absent before the energy ledger
       const output::JsonMembers t = e.object("target");
-      sph::TargetEnergy& l = b.target;
-      l.kinetic = t.number("kinetic");
-      l.internal = t.number("internal");
-      l.volumetric_work = t.number("volumetric_work");
-      l.deviatoric_work = t.number("deviatoric_work");
-      l.elastic_deviatoric = t.number("elastic_deviatoric");
-      l.plastic_work = t.number("plastic_work");
-      l.fracture_energy = t.number("fracture_energy");
-      l.viscous_heat = t.number("viscous_heat");
-      l.artificial_stress_work = t.number("artificial_stress_work");
-      l.xsph_work = t.number("xsph_work");
+      for (const auto& line : sph::TargetEnergy::lines) b.target.*line.value = t.number(line.name);
     } else {
       b.target.kinetic = b.target_kinetic, b.target.internal = b.target_internal, b.target.plastic_work = b.plastic_work;
     }

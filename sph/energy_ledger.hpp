@@ -30,12 +30,26 @@ struct TargetEnergy {
   }
   double constitutive_residual() const { return deviatoric_work - elastic_deviatoric - plastic_work - fracture_energy; }
 
+  // The stored lines by name, for writers and readers that walk them (summary.json, result.h5).
+  struct Line {
+    const char* name;
+    double TargetEnergy::*value;
+  };
+  static constexpr Line lines[] = {
+      {"kinetic", &TargetEnergy::kinetic},
+      {"internal", &TargetEnergy::internal},
+      {"volumetric_work", &TargetEnergy::volumetric_work},
+      {"deviatoric_work", &TargetEnergy::deviatoric_work},
+      {"elastic_deviatoric", &TargetEnergy::elastic_deviatoric},
+      {"plastic_work", &TargetEnergy::plastic_work},
+      {"fracture_energy", &TargetEnergy::fracture_energy},
+      {"viscous_heat", &TargetEnergy::viscous_heat},
+      {"artificial_stress_work", &TargetEnergy::artificial_stress_work},
+      {"xsph_work", &TargetEnergy::xsph_work},
+  };
+
   TargetEnergy& operator+=(const TargetEnergy& o) {
-    kinetic += o.kinetic, internal += o.internal;
-    volumetric_work += o.volumetric_work, deviatoric_work += o.deviatoric_work;
-    elastic_deviatoric += o.elastic_deviatoric, plastic_work += o.plastic_work;
-    fracture_energy += o.fracture_energy, viscous_heat += o.viscous_heat;
-    artificial_stress_work += o.artificial_stress_work, xsph_work += o.xsph_work;
+    for (const Line& l : lines) this->*l.value += o.*l.value;
     return *this;
   }
 };
