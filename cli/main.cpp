@@ -7,6 +7,20 @@
 #include "commands.hpp"
 #include "sweep/sweep.hpp"
 
+namespace {
+// More OpenMP threads than this is a typing slip, not a machine: far above any core count, and an
+// OpenMP runtime asked for 100000 threads crashes instead of refusing.
+constexpr int kMaxThreads = 1024;
+const CLI::Range kThreadRange(0, kMaxThreads);
+// An empty --out (an unset shell variable) would mean the current folder: refused.
+const CLI::Validator kFolderGiven(
+    [](std::string& folder) {
+      return folder.empty() ? std::string("an empty folder name (an unset shell variable?): give the output folder")
+                            : std::string();
+    },
+    "DIR");
+}  // namespace
+
 int main(int argc, char** argv) {
   CLI::App app{"grit: SPH erosion by impacts of rigid angular particles"};
   app.set_version_flag("--version", std::string("grit ") + GRIT_VERSION);
@@ -15,8 +29,8 @@ int main(int argc, char** argv) {
   grit::cli::RunOptions run;
   auto* run_cmd = app.add_subcommand("run", "Run a scene: writes DIR/result.h5, result.xdmf, summary.json, checkpoint.grit");
   run_cmd->add_option("scene", run.scene, "Scene file (TOML)")->required()->check(CLI::ExistingFile);
-  run_cmd->add_option("--out", run.out, "Output directory")->capture_default_str();
-  run_cmd->add_option("--threads", run.threads, "OpenMP threads (0: default)")->check(CLI::NonNegativeNumber);
+  run_cmd->add_option("--out", run.out, "Output directory")->capture_default_str()->check(kFolderGiven);
+  run_cmd->add_option("--threads", run.threads, "OpenMP threads (0: default)")->check(kThreadRange);
   run_cmd->add_option("--set", run.overrides, "Override a scene key: key=value (TOML value), repeatable");
   run_cmd->add_option("--restart", run.restart, "Continue from a checkpoint file")->check(CLI::ExistingFile);
 
@@ -37,15 +51,15 @@ int main(int argc, char** argv) {
       ->required()
       ->allow_extra_args(false);
   sweep_cmd->add_option("--set", sweep.set, "Override a scene key in every run: key=value, repeatable")->allow_extra_args(false);
-  sweep_cmd->add_option("--out", sweep.out, "Sweep folder")->capture_default_str();
+  sweep_cmd->add_option("--out", sweep.out, "Sweep folder")->capture_default_str()->check(kFolderGiven);
   sweep_cmd->add_option("--samples", sweep.samples, "Random runs per grid point (for uniform(...) values)")->check(CLI::PositiveNumber);
   auto* seed_option = sweep_cmd->add_option("--seed", sweep.seed, "Seed of the random values (std::mt19937_64)")->capture_default_str();
-  sweep_cmd->add_option("--threads", sweep.threads, "OpenMP threads per run (0: default)")->check(CLI::NonNegativeNumber);
+  sweep_cmd->add_option("--threads", sweep.threads, "OpenMP threads per run (0: default)")->check(kThreadRange);
   sweep_cmd->add_option("--max-runs", sweep.max_runs, "Run at most N runs now, then stop (rerun to continue)")->check(CLI::PositiveNumber);
 
   grit::cli::DemoOptions demo;
   auto* demo_cmd = app.add_subcommand("demo", "Built-in elastic-plastic demo: a plane-strain Al6061-T6 bar hits a clamped anvil");
-  demo_cmd->add_option("--threads", demo.threads, "OpenMP threads (0: default)")->check(CLI::NonNegativeNumber);
+  demo_cmd->add_option("--threads", demo.threads, "OpenMP threads (0: default)")->check(kThreadRange);
   demo_cmd->add_option("--dx", demo.resolution, "Particle spacing in m")->check(CLI::PositiveNumber);
 
   grit::compare::CompareOptions compare;
@@ -53,7 +67,9 @@ int main(int argc, char** argv) {
       "compare", "Compare runs with a reference table (CSV): side-by-side errors, DIR/compare.csv and plots");
   compare_cmd->add_option("table", compare.table, "Reference table (CSV, docs/compare.md)")->required();
   compare_cmd->add_option("runs", compare.runs, "Run folders (holding summary.json) or summary.json files")->required();
-  compare_cmd->add_option("--out", compare.out, "Output directory for compare.csv and the plots")->capture_default_str();
+  compare_cmd->add_option("--out", compare.out, "Output directory for compare.csv and the plots")
+      ->capture_default_str()
+      ->check(kFolderGiven);
   compare_cmd->add_flag("--plots,!--no-plots", compare.plots, "Draw the plots with scripts/plot_compare.py (default: on)");
 
   grit::cli::BenchOptions bench;
@@ -62,7 +78,7 @@ int main(int argc, char** argv) {
   auto* bench_sph = bench_cmd->add_subcommand("sph", "Particle-steps per second and bytes per particle of the SPH target");
   bench_sph->add_option("--dim", bench.dimensions, "Dimensions to run (2, 3)")->check(CLI::IsMember({2, 3}));
   bench_sph->add_option("--sizes", bench.sizes, "Particle counts")->check(CLI::PositiveNumber);
-  bench_sph->add_option("--threads", bench.threads, "Thread counts")->check(CLI::PositiveNumber);
+  bench_sph->add_option("--threads", bench.threads, "Thread counts")->check(CLI::Range(1, kMaxThreads));
   bench_sph->add_option("--steps", bench.steps, "Timed steps per run (0: about 2 s of work)");
   bench_sph->add_option("--pair-cache", bench.pair_cache, "numerics.pair_cache values to run (on, off)")
       ->check(CLI::IsMember({"on", "off"}));
@@ -74,10 +90,12 @@ int main(int argc, char** argv) {
   auto* bench_accuracy = bench_cmd->add_subcommand(
       "accuracy", "Error against a converged reference, and time, for a ladder of settings (docs/accuracy-cost.md)");
   bench_accuracy->add_option("scene", accuracy.scene, "Scene file (TOML)")->capture_default_str()->check(CLI::ExistingFile);
-  bench_accuracy->add_option("--out", accuracy.out, "Output directory (one folder per run, accuracy.csv)")->capture_default_str();
+  bench_accuracy->add_option("--out", accuracy.out, "Output directory (one folder per run, accuracy.csv)")
+      ->capture_default_str()
+      ->check(kFolderGiven);
   bench_accuracy->add_option("--set", accuracy.overrides, "Override a scene key in every run: key=value");
   bench_accuracy->add_option("--only", accuracy.only, "Run only these variants or groups (names as printed)");
-  bench_accuracy->add_option("--threads", accuracy.threads, "OpenMP threads (0: default)")->check(CLI::NonNegativeNumber);
+  bench_accuracy->add_option("--threads", accuracy.threads, "OpenMP threads (0: default)")->check(kThreadRange);
   bench_accuracy->add_option("--reference-factor", accuracy.reference_factor, "Reference spacing over the case's")
       ->capture_default_str()
       ->check(CLI::Range(0.1, 1.0));

@@ -31,8 +31,10 @@ void StabilityLimits::validate() const {
 std::string StabilityViolation::message() const {
   std::ostringstream m;
   m.precision(6);
-  m << "diverging at step " << step << ", t = " << time << " s: " << quantity << " " << value;
-  if (quantity == "density ratio") m << " outside the accepted range (bound " << bound << ")";
+  m << "diverging at step " << step << ", t = " << time << " s: " << quantity;
+  if (!quantity.starts_with("non-finite")) m << " " << value;
+  if (quantity.starts_with("non-finite")) m << " (a value overflowed: an input far outside physics, or an instability)";
+  else if (quantity == "density ratio") m << " outside the accepted range (bound " << bound << ")";
   else if (quantity == "time step") m << " of the first step's, below the bound " << bound;
   else m << " above the bound " << bound;
   if (particle >= 0) m << ", particle " << particle << " at (" << position.transpose() << ") m";
@@ -65,6 +67,25 @@ std::optional<StabilityViolation> StabilityMonitor<D>::check(const World<D>& wor
   v.step = world.steps();
   v.time = world.time();
   ++extremes_.steps_checked;
+
+  // Rigid state: the time-step estimate sees only the particles, so a non-finite impactor (an
+  // absurd density or inertia overflowing the rigid engine) is caught here, before it reaches a
+  // summary.
+  for (std::size_t k = 0; k < world.impactor_count(); ++k) {
+    const rigid::Pose pose = world.pose(k);
+    const std::pair<const char*, bool> state[] = {
+        {"position", pose.position.allFinite()},
+        {"orientation", pose.orientation.coeffs().allFinite()},
+        {"velocity", world.linear_velocity(k).allFinite()},
+        {"angular velocity", world.angular_velocity(k).allFinite()}};
+    for (const auto& [what, finite] : state)
+      if (!finite) {
+        v.quantity = "non-finite " + std::string(what) + " of impactor " + std::to_string(k) + " (" +
+                     world.impactor(k).name + ")";
+        v.value = std::numeric_limits<double>::quiet_NaN();
+        return v;
+      }
+  }
 
   // Density: the particle furthest outside [min, max]. Only particles with a well-filled kernel
   // support are judged: a lone particle thrown off (ejecta, a lip's tip) has no continuum density,
@@ -135,6 +156,10 @@ std::optional<StabilityViolation> StabilityMonitor<D>::check(const World<D>& wor
   // Energy: the budget sums every particle, so only every energy_interval steps.
   if (world.steps() % limits_.energy_interval == 0) {
     const EnergyBudget e = world.energy();
+    if (!std::isfinite(e.mechanical()) || !std::isfinite(e.initial_total)) {
+      v.quantity = "non-finite energy", v.value = e.mechanical();
+      return v;
+    }
     // The energy that legitimately entered: the initial energy and what gravity has done. (Not the
     // current energy: growth would then enlarge its own yardstick.)
     const double scale = e.initial_total + std::max(0.0, e.gravity_work);
@@ -157,9 +182,7 @@ std::optional<StabilityViolation> StabilityMonitor<D>::check(const World<D>& wor
         double worst = 0.0;
         std::size_t at = n;
         for (std::size_t i = 0; i < n && !p.deviatoric_work.empty(); ++i) {
-          double ss = p.failed(i) ? 0.0 : p.deviatoric_stress[i].squaredNorm();
-          if constexpr (D == 2) ss += p.failed(i) ? 0.0 : p.stress_zz[i] * p.stress_zz[i];
-          const double held = ss / (4.0 * G * p.density[i]) + (p.plastic_work.empty() ? 0.0 : p.plastic_work[i]) +
+          const double held = sph::stored_deviatoric_energy(p, i, G) + (p.plastic_work.empty() ? 0.0 : p.plastic_work[i]) +
                               (p.fracture_energy.empty() ? 0.0 : p.fracture_energy[i]);
           const double deficit = p.mass[i] * (held - p.deviatoric_work[i]);
           if (deficit > worst) worst = deficit, at = i;

@@ -1,8 +1,9 @@
 #pragma once
 // The divergence detector: after each step it checks that the coupled world is still a physical
 // state, and names the first thing that is not (step, time, particle, quantity, value, bound).
-// Non-finite values are caught earlier, by the time-step estimate (sph/time_step.hpp); this
-// catches the slower ways a run goes wrong while staying finite (docs/stability.md):
+// Non-finite particle values are caught earlier, by the time-step estimate (sph/time_step.hpp);
+// this catches a non-finite impactor state or energy (which that estimate never sees) and the
+// slower ways a run goes wrong while staying finite (docs/stability.md):
 //   density ratio    rho/rho0 of every free, intact particle with a well-filled kernel support
 //                    (half the bulk's neighbours or more) within [min, max]: a metal under impact
 //                    pressures of a few GPa compresses by a few per cent, so leaving [0.5, 2] means
@@ -39,7 +40,8 @@ struct StabilityLimits {
 };
 
 struct StabilityViolation {
-  std::string quantity;  // "density ratio", "energy growth", "unpaid work", "time step", "penetration"
+  std::string quantity;  // "density ratio", "energy growth", "unpaid work", "time step", "penetration",
+                         // "non-finite ..." (an impactor's state, the energy)
   long step = 0;
   double time = 0.0;           // s
   long particle = -1;          // particle id, -1 when the quantity is global

@@ -18,6 +18,9 @@ SQUARE_SIDE_MM = 4.78          # Dong et al. 2016, section 4.1 (case A1)
 RHOMBUS_TIP_DEG = 60.0         # our choice for section 4.2 (the paper's geometry is not known)
 SEED = 2016                    # the faceted grain's random points
 WALL_MM = (30.0, 4.0, 30.0)    # rigid wall of the Taylor bar cases: x, y (thickness), z
+ROUND_RADIUS_MM = 2.5          # sphere and disc of the oblique-impact cases (a 5 mm bead)
+SPHERE_SUBDIVISIONS = 4        # icosphere: 20 * 4^4 = 5120 facets
+DISC_SIDES = 256
 
 # A hand-drawn irregular outline with two re-entrant corners (counter-clockwise, mm).
 CONCAVE_MM = [(-2.6, -1.9), (1.4, -2.4), (2.8, -0.6), (1.2, 0.2), (2.3, 2.1),
@@ -152,6 +155,47 @@ def write_binary_stl(path, vertices, triangles, header):
             out.write(struct.pack("<H", 0))
 
 
+def icosphere(subdivisions):
+    """Unit icosahedron with each face split in four `subdivisions` times, vertices on the unit sphere."""
+    t = (1.0 + math.sqrt(5.0)) / 2.0
+    v = [(-1, t, 0), (1, t, 0), (-1, -t, 0), (1, -t, 0), (0, -1, t), (0, 1, t),
+         (0, -1, -t), (0, 1, -t), (t, 0, -1), (t, 0, 1), (-t, 0, -1), (-t, 0, 1)]
+    v = [np.array(p, dtype=float) / np.linalg.norm(p) for p in v]
+    f = [(0, 11, 5), (0, 5, 1), (0, 1, 7), (0, 7, 10), (0, 10, 11), (1, 5, 9), (5, 11, 4), (11, 10, 2),
+         (10, 7, 6), (7, 1, 8), (3, 9, 4), (3, 4, 2), (3, 2, 6), (3, 6, 8), (3, 8, 9), (4, 9, 5),
+         (2, 4, 11), (6, 2, 10), (8, 6, 7), (9, 8, 1)]
+    for _ in range(subdivisions):
+        middle = {}
+
+        def mid(a, b):
+            key = (min(a, b), max(a, b))
+            if key not in middle:
+                m = v[a] + v[b]
+                v.append(m / np.linalg.norm(m))
+                middle[key] = len(v) - 1
+            return middle[key]
+
+        g = []
+        for a, b, c in f:
+            ab, bc, ca = mid(a, b), mid(b, c), mid(c, a)
+            g += [(a, ab, ca), (b, bc, ab), (c, ca, bc), (ab, bc, ca)]
+        f = g
+    return np.array(v), f
+
+
+def mesh_volume_and_inertia(vertices, triangles):
+    """Volume and inertia tensor (unit density, about the origin) of a closed outward-wound mesh,
+    summed over the tetrahedra (origin, a, b, c)."""
+    volume, second = 0.0, np.zeros((3, 3))
+    for t in triangles:
+        a, b, c = (vertices[i] for i in t)
+        dv = np.dot(a, np.cross(b, c)) / 6.0
+        volume += dv
+        s = a + b + c
+        second += dv / 20.0 * (np.outer(a, a) + np.outer(b, b) + np.outer(c, c) + np.outer(s, s))
+    return volume, np.trace(second) * np.eye(3) - second
+
+
 # ---------------------------------------------------------------- shapes
 def main():
     here = os.path.dirname(os.path.abspath(__file__))
@@ -201,6 +245,25 @@ def main():
     vertices, triangles = prism(CONCAVE_MM, 2.0)
     write_binary_stl(os.path.join(out_dir, "notched_prism.stl"), vertices, triangles,
                      "notched prism: concave.xy extruded 2 mm, z in [-1, 1]; mm; scripts/make_grains.py")
+
+    # The sphere and the disc of the oblique-impact cases, scaled so that the facets enclose exactly
+    # the volume (area) of the round body of radius R: the mass is then exact, and the inertia
+    # follows to well within 0.5% (printed; tests/rigid/shipped_shapes_test.cpp checks both).
+    r = ROUND_RADIUS_MM
+    unit, triangles = icosphere(SPHERE_SUBDIVISIONS)
+    volume, _ = mesh_volume_and_inertia(unit, triangles)
+    vertices = unit * r * (4.0 / 3.0 * math.pi / volume) ** (1.0 / 3.0)
+    volume, inertia = mesh_volume_and_inertia(vertices, triangles)
+    print(f"sphere.obj: volume {volume / (4 / 3 * math.pi * r**3) - 1:+.2e}, inertia "
+          f"{inertia[0, 0] / (0.4 * volume * r * r) - 1:+.2e} against the sphere of radius {r} mm")
+    write_obj(os.path.join(out_dir, "sphere.obj"), vertices, triangles,
+              [f"sphere of radius {r:g} mm: icosphere of {len(triangles)} facets, scaled to enclose the "
+               "sphere's volume", f"{len(vertices)} vertices, {len(triangles)} triangles", made_by])
+    n = DISC_SIDES
+    scale = r * math.sqrt(math.pi / (0.5 * n * math.sin(2 * math.pi / n)))
+    disc = [(scale * math.cos(2 * math.pi * k / n), scale * math.sin(2 * math.pi * k / n)) for k in range(n)]
+    write_polygon(os.path.join(out_dir, "disc.xy"), disc,
+                  [f"disc of radius {r:g} mm: regular {n}-gon scaled to the disc's area", made_by])
 
 
 if __name__ == "__main__":

@@ -11,7 +11,21 @@
 //
 // Units: J (J/m in 2D). Works are accumulated since the start; kinetic, internal and
 // elastic_deviatoric are current values.
+#include <cstddef>
+
+#include "sph/particles.hpp"
+
 namespace grit::sph {
+
+// Elastic deviatoric energy a particle stores per unit mass, s:s / (4 G rho) (J/kg), s_zz included in
+// plane strain; a failed particle stores none (its stress is released into fracture_energy).
+template <int D>
+double stored_deviatoric_energy(const Particles<D>& p, std::size_t i, double shear_modulus) {
+  if (p.deviatoric_stress.empty() || p.failed(i)) return 0.0;
+  double ss = p.deviatoric_stress[i].squaredNorm();
+  if constexpr (D == 2) ss += p.stress_zz[i] * p.stress_zz[i];
+  return ss / (4.0 * shear_modulus * p.density[i]);
+}
 
 struct TargetEnergy {
   double kinetic = 0.0;                 // sum m v^2 / 2 (half-step velocities)

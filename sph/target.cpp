@@ -266,7 +266,6 @@ TargetEnergy Target<D>::energy() const {
   const Particles<D>& p = particles_;
   const double G = model_.material.elastic.shear_modulus();
   auto at = [](const std::vector<double>& field, std::size_t i) { return field.empty() ? 0.0 : field[i]; };
-  std::vector<TargetEnergy> partial;
   return deterministic_sum<TargetEnergy>(
       p.size(),
       [&](std::size_t i) {
@@ -276,11 +275,7 @@ TargetEnergy Target<D>::energy() const {
         e.internal = m * p.specific_internal_energy[i];
         e.volumetric_work = m * at(p.volumetric_work, i);
         e.deviatoric_work = m * at(p.deviatoric_work, i);
-        if (!p.deviatoric_stress.empty() && !p.failed(i)) {
-          double ss = p.deviatoric_stress[i].squaredNorm();
-          if constexpr (D == 2) ss += p.stress_zz[i] * p.stress_zz[i];
-          e.elastic_deviatoric = m * ss / (4.0 * G * p.density[i]);
-        }
+        e.elastic_deviatoric = m * stored_deviatoric_energy(p, i, G);
         e.plastic_work = m * at(p.plastic_work, i);
         e.fracture_energy = m * at(p.fracture_energy, i);
         e.viscous_heat = m * at(p.viscous_heat, i);
@@ -288,7 +283,7 @@ TargetEnergy Target<D>::energy() const {
         e.xsph_work = m * at(p.xsph_work, i);
         return e;
       },
-      TargetEnergy{}, partial);
+      TargetEnergy{}, energy_scratch_);
 }
 
 template <int D>

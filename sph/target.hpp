@@ -91,6 +91,7 @@ class Target {
   Array<Vec<D>> listed_position_;  // positions at the last neighbour build
   mutable std::vector<Vec<D>, Eigen::aligned_allocator<Vec<D>>> vec_scratch_;
   mutable std::vector<double> scalar_scratch_;
+  mutable std::vector<TargetEnergy> energy_scratch_;  // energy()'s per-thread partial sums
   Vec<D> gravity_ = Vec<D>::Zero();
   Vec<D> clamp_impulse_ = Vec<D>::Zero();
   double gravity_work_ = 0.0;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <limits>
 #include <stdexcept>
 #include <system_error>
@@ -117,6 +118,27 @@ struct PendingRow {
   std::string unit;
 };
 
+// Refuses a folder that holds files no grit run wrote: grit replaces result.h5, summary.json and the
+// frames of a folder it writes into, so it must only ever do that in its own. Its own folders carry
+// kOwnerMark (or store/lock, which every grit output folder has held).
+void claim_output_folder(const fs::path& directory) {
+  std::error_code error;
+  if (fs::exists(directory, error) && !fs::is_directory(directory, error))
+    throw OutputError(directory.string() + ": not a folder: --out takes a folder (new, empty or written by grit)");
+  const bool empty = !fs::exists(directory, error) || fs::is_empty(directory, error);
+  if (!empty && !fs::exists(directory / kOwnerMark, error) && !fs::exists(directory / "store" / "lock", error))
+    throw OutputError(directory.string() + ": holds files that no grit run wrote (there is no " + kOwnerMark +
+                      "); grit replaces the result files of a folder it writes into, so it writes only into a new "
+                      "or empty folder or one a grit run wrote");
+  fs::create_directories(directory, error);
+  if (error) throw OutputError(directory.string() + ": cannot create the output folder: " + error.message());
+  if (!fs::exists(directory / kOwnerMark, error)) {
+    std::ofstream mark(directory / kOwnerMark);
+    mark << "This folder is a grit output folder: a later `grit run` into it replaces its result files.\n";
+    if (!mark) throw OutputError((directory / kOwnerMark).string() + ": cannot write the output folder's mark");
+  }
+}
+
 }  // namespace
 
 std::string frame_group_name(std::size_t index) { return "/frames/" + frame_name(index); }
@@ -196,6 +218,7 @@ Recorder::~Recorder() {
 }
 
 Recorder Recorder::create(const fs::path& directory, int dimension, RecorderOptions options) {
+  claim_output_folder(directory);
   auto s = State::make(directory, dimension, options);
   h5::QuietErrors quiet;
   std::error_code error;

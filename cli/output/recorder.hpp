@@ -26,6 +26,9 @@
 
 namespace grit::output {
 
+// The file that marks a folder as a grit output folder (written by Recorder::create).
+inline constexpr const char* kOwnerMark = ".grit-output";
+
 struct RecorderOptions {
   // 0: frame datasets stored contiguous (fastest). 1-9: chunked with shuffle + deflate at that
   // level (smaller files; h5py and ParaView read them transparently).
@@ -35,6 +38,8 @@ struct RecorderOptions {
 class Recorder {
  public:
   // Creates DIR (and parents) and a new result, replacing any old one in DIR. dimension: 2 or 3.
+  // DIR must be new, empty, or a grit output folder (marked by kOwnerMark): OutputError otherwise,
+  // so that no file grit did not write is ever replaced or removed.
   static Recorder create(const std::filesystem::path& directory, int dimension, RecorderOptions options = {});
 
   // Continues the result in DIR after a restart from a checkpoint taken at `resume_time`:

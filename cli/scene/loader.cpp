@@ -109,7 +109,8 @@ void merge_indexed(toml::array& into, toml::table& overlay, const std::string& p
     const std::string index_text(key.str());
     const bool numeric = !index_text.empty() && std::all_of(index_text.begin(), index_text.end(),
                                                             [](char c) { return c >= '0' && c <= '9'; });
-    const std::size_t index = numeric ? std::stoul(index_text) : 0;
+    // More digits than any array can have entries is out of range, not a std::stoul overflow.
+    const std::size_t index = numeric && index_text.size() <= 9 ? std::stoul(index_text) : into.size();
     if (!numeric || index >= into.size())
       throw SceneError(origin + ": '" + path + "' has " + std::to_string(into.size()) + " entries: accepted " +
                        (into.empty() ? std::string("none") : "an index 0.." + std::to_string(into.size() - 1)) +

@@ -30,6 +30,11 @@ std::string preset_text() {
 
 
 constexpr double inf = std::numeric_limits<double>::infinity();
+// Physical bounds that catch typing slips before step 0 (docs/decisions.md): no solid is denser
+// than 1e5 kg/m^3 (osmium: 22 590), and at 10 km/s no grain stays rigid and no penalty contact
+// holds (erosion impacts are 1-1000 m/s, Taylor bars up to 400 m/s).
+constexpr double kMaxDensity = 1e5;  // kg/m^3
+constexpr double kMaxSpeed = 1e4;    // m/s
 
 
 // A small builder so that each key of the table below reads as one statement.
@@ -285,6 +290,8 @@ std::vector<KeySpec> build_schema() {
           .unit("m/s")
           .length(-1)
           .optional("zero: at rest")
+          .ge(-kMaxSpeed)
+          .le(kMaxSpeed)
           .doc("Initial velocity of every particle of the body."));
 
   // ---- material tables ----
@@ -437,6 +444,7 @@ std::vector<KeySpec> build_schema() {
           .unit("kg/m^3")
           .optional("required unless fixed")
           .gt(0)
+          .le(kMaxDensity)
           .doc("Density of the rigid body (2D: its mass per metre of thickness is density x area)."));
   add(Key("impactor[].position", T::reals)
           .unit("m")
@@ -471,6 +479,7 @@ std::vector<KeySpec> build_schema() {
           .unit("m/s")
           .optional("none: give velocity instead")
           .ge(0)
+          .le(kMaxSpeed)
           .doc("Impact speed V, with impact_angle_deg: velocity (V cos a, -V sin a) in 2D, (V cos a, -V sin a, 0) "
                "in 3D."));
   add(Key("impactor[].impact_angle_deg", T::real)
@@ -484,6 +493,8 @@ std::vector<KeySpec> build_schema() {
           .unit("m/s")
           .length(-1)
           .optional("none: give speed and impact_angle_deg instead")
+          .ge(-kMaxSpeed)
+          .le(kMaxSpeed)
           .doc("Velocity of the centre of mass at t = 0."));
   add(Key("impactor[].angular_velocity", T::angular_velocity)
           .unit("rad/s")
@@ -800,6 +811,7 @@ std::vector<KeySpec> build_schema() {
   add(Key("sequence.speed", T::reals)
           .unit("m/s")
           .ge(0)
+          .le(kMaxSpeed)
           .optional("the impactor's speed for every impact")
           .doc("Impact speed of each impact, one per impact; needs the impactor's speed form (speed, "
                "impact_angle_deg)."));

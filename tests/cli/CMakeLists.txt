@@ -13,3 +13,16 @@ target_compile_definitions(test_verification_cases_long PRIVATE GRIT_CASES_DIR="
 grit_test(test_energy_cases SOURCES test_energy_cases.cpp LIBS grit_app grit_compare)
 target_compile_definitions(test_energy_cases PRIVATE GRIT_CASES_DIR="${PROJECT_SOURCE_DIR}/cases"
   GRIT_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+# Oblique impact with friction against the theory of Maw, Barber & Fawcett (docs/oblique-impact.md):
+# the disc, coarse (fast); the sphere at the shipped resolution (ctest -L long).
+grit_test(test_oblique_impact SOURCES test_oblique_impact.cpp LIBS grit_app grit_compare)
+target_compile_definitions(test_oblique_impact PRIVATE GRIT_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
+grit_test(test_oblique_impact_long SOURCES test_oblique_impact_long.cpp LIBS grit_app grit_compare LABELS long)
+target_compile_definitions(test_oblique_impact_long PRIVATE GRIT_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
+
+# Hostile command lines through the real executable (issue 17).
+grit_test(test_arguments SOURCES test_arguments.cpp LIBS grit_app)
+add_dependencies(test_arguments grit)
+target_compile_definitions(test_arguments PRIVATE GRIT_EXECUTABLE="$<TARGET_FILE:grit>"
+  GRIT_TEST_SCENE="${CMAKE_CURRENT_SOURCE_DIR}/small_impact.toml")

@@ -181,6 +181,7 @@ TEST(RecorderFrames, UnwritableLocationIsAnErrorNamingTheFile) {
   TempDir dir;
   std::filesystem::create_directories(dir / "out" / "result.h5");  // a folder where the file should go
   std::ofstream(dir / "out" / "result.h5" / "keep");
+  std::ofstream(dir / "out" / kOwnerMark);  // a grit output folder, so it gets as far as the file
   try {
     Recorder::create(dir / "out", 2);
     FAIL() << "creating over a folder succeeded";

@@ -70,5 +70,21 @@ TEST(ShippedShapes, WallsAreCentredBoxes) {
   for (const Eigen::Vector2d& v : wall2.polygon_vertices()) EXPECT_NEAR(std::abs(v.y()), 2e-3, 1e-15);
 }
 
+// The round bodies of the oblique-impact cases (docs/oblique-impact.md), R = 2.5 mm: their facets
+// enclose exactly the sphere's volume (the disc's area), so the mass is exact to the printed digits;
+// the moment of inertia must match the round body's to the 0.5% that the theory comparison needs.
+TEST(ShippedShapes, SphereAndDiscHaveTheMassPropertiesOfTheRoundBodies) {
+  const double r = 2.5e-3, rho = 4000.0;
+  const Shape sphere = read_shape_file(kShapes / "sphere.obj", kMillimetre);
+  EXPECT_FALSE(sphere.winding_reversed());
+  EXPECT_NEAR(sphere.measure(), 4.0 / 3.0 * M_PI * r * r * r, 1e-9 * sphere.measure());
+  const MassProperties ms = sphere.mass_properties(rho);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(ms.inertia(k, k), 0.4 * ms.mass * r * r, 5e-3 * ms.inertia(k, k));
+  const Shape disc = read_shape_file(kShapes / "disc.xy", kMillimetre);
+  EXPECT_NEAR(disc.measure(), M_PI * r * r, 1e-9 * disc.measure());
+  const MassProperties md = disc.mass_properties(rho);
+  EXPECT_NEAR(md.inertia(2, 2), 0.5 * md.mass * r * r, 5e-3 * md.inertia(2, 2));
+}
+
 }  // namespace
 }  // namespace grit::rigid

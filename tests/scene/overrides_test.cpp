@@ -77,6 +77,20 @@ TEST(SceneOverrides, ValueThatIsNotTomlIsAnError) {
 TEST(SceneOverrides, IndexOutOfRangeIsAnError) {
   EXPECT_CONTAINS(scene_error(kMinimal, {"impactor.3.speed=60"}),
                   "override 'impactor.3.speed=60': 'impactor' has 1 entries: accepted an index 0..0");
+  // An index too long for any integer type is out of range too (it once escaped as "stoul").
+  EXPECT_CONTAINS(scene_error(kMinimal, {"impactor.99999999999999999999.speed=3"}),
+                  "'impactor' has 1 entries: accepted an index 0..0 after 'impactor.', not '99999999999999999999'");
+}
+
+// Values no solid or grain impact can have are refused before step 0, naming the key (they once ran
+// to NaN, or to a time step of zero).
+TEST(SceneOverrides, PhysicallyImpossibleValuesAreRefusedUpFront) {
+  EXPECT_CONTAINS(scene_error(kMinimal, {"impactor.0.density=1e200"}), "impactor.0.density");
+  EXPECT_CONTAINS(scene_error(kMinimal, {"impactor.0.density=1e200"}), "accepted 0 < density <= 1e5");
+  for (const char* speed : {"1e300", "1e9"}) {
+    EXPECT_CONTAINS(scene_error(kMinimal, {std::string("impactor.0.speed=") + speed}), "impactor.0.speed");
+    EXPECT_CONTAINS(scene_error(kMinimal, {std::string("impactor.0.speed=") + speed}), "accepted 0 <= speed <= 10000");
+  }
 }
 
 TEST(SceneOverrides, KeysBelowAValueAreAnError) {

@@ -2,6 +2,10 @@
 // particle and the quantity, and stays quiet on a healthy run.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <limits>
+#include <optional>
+
 #include "stability_case.hpp"
 
 namespace {
@@ -94,6 +98,25 @@ TEST(StabilityMonitor, EnergyCreatedIsCaught) {
   ASSERT_TRUE(v.has_value());
   EXPECT_EQ(v->quantity, "energy growth");
   EXPECT_GT(v->value, 0.05);
+}
+
+// The rigid state is outside the time-step estimate's reach: an impactor of absurd density (the
+// scene refuses it now; here it is set past the loader) overflowed the rigid engine into NaN spin,
+// which reached the summary with exit code 0. The monitor must stop the run, naming the impactor.
+TEST(StabilityMonitor, NonFiniteImpactorStateIsCaught) {
+  auto sc = grit::scene::load_scene(grit::stability_testing::scene_path("impact_2d.toml"));
+  sc.impactors[0].density = 1e200;
+  auto w = grit::scene::build_world<2>(sc);
+  StabilityMonitor<2> m(*w, StabilityLimits{});
+  std::optional<grit::coupling::StabilityViolation> v;
+  while (!v && w->steps() < 4000 && !(w->in_contact() && !w->angular_velocity(0).allFinite())) {
+    w->step();
+    v = m.check(*w);
+  }
+  std::printf("step %ld: omega %g, %s\n", w->steps(), w->angular_velocity(0).z(), v ? v->message().c_str() : "no violation");
+  ASSERT_TRUE(v.has_value());
+  EXPECT_TRUE(v->quantity.starts_with("non-finite")) << v->message();
+  EXPECT_NE(v->quantity.find("impactor 0"), std::string::npos) << v->message();
 }
 
 TEST(StabilityMonitor, CollapsingTimeStepIsCaught) {

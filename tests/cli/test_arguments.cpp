@@ -1,0 +1,95 @@
+// Hostile command lines get a clear refusal from the grit executable, never a crash (issue 17):
+// each case runs the real binary and checks the exit status and what it says.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <utility>
+
+#include "tests/output/python.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Outcome {
+  int status = -1;  // exit status; -1 when killed by a signal
+  std::string output;
+};
+
+Outcome run_grit(const std::string& arguments) {
+  Outcome o;
+  const int raw = grit::output::testing::run_command(std::string(GRIT_EXECUTABLE) + " " + arguments, o.output);
+  o.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return o;
+}
+
+std::string scratch(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("grit-test-arguments-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  return d.string();
+}
+
+}  // namespace
+
+TEST(Arguments, ThreadCountsBeyondAnyMachineAreRefusedNotCrashed) {
+  for (const char* count : {"100000", "2147483647", "-1"}) {
+    const Outcome o = run_grit(std::string("run ") + GRIT_TEST_SCENE + " --out " + scratch("threads") + " --threads " + count);
+    EXPECT_GT(o.status, 0) << count << ": " << o.output;
+    EXPECT_NE(o.output.find("--threads"), std::string::npos) << o.output;
+  }
+  const Outcome sweep = run_grit(std::string("sweep ") + GRIT_TEST_SCENE + " --vary 'end.time=[1e-7]' --out " +
+                             scratch("sweep") + " --threads 100000");
+  EXPECT_GT(sweep.status, 0) << sweep.output;
+  EXPECT_NE(sweep.output.find("--threads"), std::string::npos) << sweep.output;
+}
+
+TEST(Arguments, AnOverrideIndexTooLongForAnIntegerNamesTheKey) {
+  const Outcome o = run_grit(std::string("check ") + GRIT_TEST_SCENE + " --set impactor.99999999999999999999.speed=3");
+  EXPECT_GT(o.status, 0);
+  EXPECT_EQ(o.output.find("stoul"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("'impactor' has 1 entries: accepted an index 0..0"), std::string::npos) << o.output;
+}
+
+TEST(Arguments, AnEmptyOutputFolderIsRefused) {
+  for (const char* command : {"run", "sweep"}) {
+    const std::string rest = std::string(command) == "sweep" ? " --vary 'end.time=[1e-7]'" : "";
+    const Outcome o = run_grit(std::string(command) + " " + GRIT_TEST_SCENE + rest + " --out ''");
+    EXPECT_GT(o.status, 0) << command << ": " << o.output;
+    EXPECT_NE(o.output.find("--out"), std::string::npos) << o.output;
+    EXPECT_NE(o.output.find("empty folder name"), std::string::npos) << o.output;
+  }
+}
+
+// grit writes only into a new or empty folder, or one a grit run wrote: a folder of someone
+// else's files keeps every one of them.
+TEST(Arguments, AFolderOfOtherFilesIsNeverOverwritten) {
+  const fs::path dir = scratch("foreign");
+  fs::create_directories(dir / "frames");
+  const std::pair<fs::path, std::string> files[] = {
+      {dir / "result.h5", "not an HDF5 file"}, {dir / "summary.json", "{\"mine\": true}"},
+      {dir / "frames" / "000099.h5", "someone's frame"}};
+  for (const auto& [path, text] : files) std::ofstream(path) << text;
+  const Outcome o = run_grit(std::string("run ") + GRIT_TEST_SCENE + " --out " + dir.string() + " --set end.time=1e-7");
+  EXPECT_GT(o.status, 0) << o.output;
+  EXPECT_NE(o.output.find("holds files that no grit run wrote"), std::string::npos) << o.output;
+  for (const auto& [path, text] : files) {
+    std::ifstream in(path);
+    std::string read((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(read, text) << path;
+  }
+  // A folder grit wrote may be run into again.
+  const fs::path own = scratch("own");
+  for (int k = 0; k < 2; ++k) {
+    const Outcome again = run_grit(std::string("run ") + GRIT_TEST_SCENE + " --out " + own.string() + " --set end.time=1e-7");
+    EXPECT_EQ(again.status, 0) << again.output;
+  }
+  EXPECT_TRUE(fs::exists(own / ".grit-output"));
+  fs::remove_all(dir);
+  fs::remove_all(own);
+}
