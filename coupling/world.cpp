@@ -104,6 +104,13 @@ double World<D>::mass(std::size_t k) const {
 }
 
 template <int D>
+void World<D>::exempt_contact_from_xsph() {
+  auto& p = target_.particles();
+  p.xsph_exempt.assign(p.size(), 0);  // one byte a particle; no reallocation once sized
+  for (const ContactPair& c : contact_.pairs()) p.xsph_exempt[c.particle] = 1;
+}
+
+template <int D>
 double World<D>::time_step() {
   const sph::TimeStepLimit sph_limit = target_.stable_time_step();
   double dt = sph_limit.dt;
@@ -147,6 +154,7 @@ double World<D>::step() {
   for (int s = 0; s < options_.sph_substeps; ++s) {
     target_.compute_forces();
     contact_.apply(target_.particles(), target_.grid(), slack, states_, last_dt_);
+    if (target_.model().effects.xsph) exempt_contact_from_xsph();
     const double dt = time_step();
     // Work of the contact forces on the particles over this step, with the time-centred velocity
     // the leap-frog uses (clamped particles do not move and take no work).

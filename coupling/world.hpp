@@ -133,6 +133,7 @@ class World {
 
  private:
   double time_step();  // also records what set it
+  void exempt_contact_from_xsph();  // marks this step's contact particles in xsph_exempt
   struct TimeStepSource {
     enum Kind { cfl, acceleration, contact_stiffness, surface_motion } kind = cfl;
     long index = -1;  // the particle (cfl, acceleration) or the impactor (surface motion)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -221,5 +222,40 @@ double convex_hull_measure(const Shape& shape) {
 }
 
 bool is_convex(const Shape& shape) { return convex_hull_measure(shape) <= shape.measure() * (1.0 + 1e-9); }
+
+namespace {
+
+std::vector<Eigen::Vector3d> edge_directions(const ConvexPolyhedron& c) {
+  std::vector<Eigen::Vector3d> edges;
+  for (const auto& face : c.faces)
+    for (std::size_t k = 0; k < face.loop.size(); ++k) {
+      const std::uint32_t i = face.loop[k], j = face.loop[(k + 1) % face.loop.size()];
+      if (i < j) edges.push_back((c.vertices[j] - c.vertices[i]).normalized());  // each edge once
+    }
+  return edges;
+}
+
+}  // namespace
+
+double overlap_depth(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Eigen::Vector3d& b_offset) {
+  double depth = std::numeric_limits<double>::infinity();
+  auto test = [&](const Eigen::Vector3d& axis) {
+    double lo_a = std::numeric_limits<double>::infinity(), hi_a = -lo_a, lo_b = lo_a, hi_b = -lo_a;
+    for (const auto& v : a.vertices) lo_a = std::min(lo_a, axis.dot(v)), hi_a = std::max(hi_a, axis.dot(v));
+    const double shift = axis.dot(b_offset);
+    for (const auto& v : b.vertices) lo_b = std::min(lo_b, axis.dot(v) + shift), hi_b = std::max(hi_b, axis.dot(v) + shift);
+    depth = std::min(depth, std::min(hi_a, hi_b) - std::max(lo_a, lo_b));
+  };
+  for (const auto& f : a.faces) test(f.normal);
+  for (const auto& f : b.faces) test(f.normal);
+  const std::vector<Eigen::Vector3d> ea = edge_directions(a), eb = edge_directions(b);
+  if (ea.size() <= kMaxEdgeAxes && eb.size() <= kMaxEdgeAxes)
+    for (const auto& u : ea)
+      for (const auto& w : eb) {
+        const Eigen::Vector3d axis = u.cross(w);
+        if (axis.norm() > 1e-9) test(axis.normalized());  // parallel edges add no axis
+      }
+  return depth;
+}
 
 }  // namespace grit::rigid

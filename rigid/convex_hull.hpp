@@ -40,6 +40,14 @@ ConvexPolyhedron convex_hull_3d(std::span<const Eigen::Vector3d> points);
 // distance algorithms well conditioned.)
 ConvexPolyhedron collision_solid(const Shape& shape);
 
+// How deep two convex solids overlap: the least distance one must move for them to separate, by the
+// separating-axis test over both solids' face normals and, for solids of up to kMaxEdgeAxes edges
+// each, the cross products of their edges (exact then; with more edges a close edge-to-edge
+// approach may count as a shallow overlap). <= 0 when they are separate (minus the largest gap
+// found). Both in one frame: b's vertices are taken at b.vertices + b_offset. Metres.
+inline constexpr std::size_t kMaxEdgeAxes = 512;
+double overlap_depth(const ConvexPolyhedron& a, const ConvexPolyhedron& b, const Eigen::Vector3d& b_offset);
+
 // Whether the shape equals its convex hull (area or volume within 1e-9 relative).
 bool is_convex(const Shape& shape);
 // Area (polygon) or volume (mesh) of the shape's convex hull, m^2 or m^3.

@@ -290,7 +290,10 @@ void rates(Particles<D>& p, const NeighbourGrid<D>& grid, const PairSettings& s,
     if (ledger.art_stress) ledger.art_stress[i] += dt * art_stress_rate;
     if (store_gradient) p.velocity_gradient[i] = L;
     if (xsph) {
-      p.xsph_velocity[i] = vi_half + xsph_epsilon * xsph_sum;
+      // A particle a penalty contact pushes moves with its own velocity: the contact's spring energy
+      // follows the positions, its work the velocities, and XSPH would part the two (issue 17).
+      const bool exempt = !p.xsph_exempt.empty() && p.xsph_exempt[i];
+      p.xsph_velocity[i] = exempt ? vi_half : Vec<D>(vi_half + xsph_epsilon * xsph_sum);
       // Positions move with the smoothed velocity, the energy equation with v: the forces' work on
       // the difference is booked nowhere else.
       if (ledger.xsph) ledger.xsph[i] += dt * p.acceleration[i].dot(p.xsph_velocity[i] - vi_half);

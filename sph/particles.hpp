@@ -39,6 +39,9 @@ struct Particles {
   Array<Mat<D>> gradient_correction;  // KGC matrix B (kernel gradient correction)
   Array<Mat<D>> artificial_stress;    // m^5/(kg s^2) (artificial stress), R_i of Gray et al.
   Array<Vec<D>> xsph_velocity;        // m/s, smoothed advection velocity (XSPH)
+  // 1: the particle is in penalty contact this step and moves with its own velocity, not XSPH's
+  // (set by the coupling before each step; not a state: never saved, empty without contact).
+  std::vector<std::uint8_t> xsph_exempt;
   std::vector<double> plastic_strain;       // equivalent plastic strain (plasticity)
   std::vector<double> plastic_strain_increment;  // of the last step (plasticity)
   std::vector<double> plastic_work;         // J/kg dissipated by plastic flow (plasticity)

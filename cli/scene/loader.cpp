@@ -64,9 +64,23 @@ namespace fs = std::filesystem;
 constexpr double pi = 3.14159265358979323846;
 constexpr double standard_gravity = 9.81;  // m/s^2, the default of effect gravity
 
+// Why `path` cannot be read as a file: "file not found", "is a folder, not a file", or "is not a
+// regular file (a FIFO, socket or device)"; empty for a regular file.
+std::string not_a_file(const fs::path& path) {
+  std::error_code error;
+  const fs::file_status status = fs::status(path, error);
+  if (status.type() == fs::file_type::regular) return "";
+  if (status.type() == fs::file_type::directory) return "is a folder, not a file";
+  if (fs::exists(status)) return "is not a regular file (a FIFO, socket or device)";
+  return "file not found";
+}
+
+// False unless `path` is a regular file that could be read (checked before opening: opening a FIFO
+// would wait for a writer).
 bool read_bytes(const fs::path& path, std::string& bytes) {
+  if (!not_a_file(path).empty()) return false;
   std::ifstream in(path, std::ios::binary);
-  if (!in || !fs::is_regular_file(path)) return false;
+  if (!in) return false;
   bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   return true;
 }
@@ -861,9 +875,9 @@ class Loader {
                                      (D == 2 ? ".xy polygons" : ".obj or .stl meshes"));
         continue;
       }
-      if (!fs::is_regular_file(imp.shape_file)) {
-        problem(s.node("shape"), shape_key + ": file not found (" + imp.shape_file.string() +
-                                     "; shape paths are relative to the scene file's folder)");
+      if (const std::string why = not_a_file(imp.shape_file); !why.empty()) {
+        problem(s.node("shape"), shape_key + ": " + why + " (" + imp.shape_file.string() +
+                                     "; accepted a shape file, its path relative to the scene file's folder)");
         continue;
       }
       const toml::node* unit = s.node("length_unit");
@@ -993,7 +1007,29 @@ class Loader {
                  number_text((bottom - target.top()) / -imp.velocity[1]) + " s, later than the end at " +
                  number_text(scene_.end.max_time) + " s");
       scene_.impactors.push_back(std::move(imp));
+      impactor_nodes_.push_back(node);
     }
+    refuse_overlapping_impactors();
+  }
+
+  // Impactors may not overlap at t = 0: the rigid engine would push them apart with energy from
+  // nowhere (two at one place flew as one body of double mass; half-overlapping ones left faster
+  // than they came). Their depth is that of their convex hulls, the solids the engines collide.
+  void refuse_overlapping_impactors() {
+    const std::vector<ImpactorSpec>& imps = scene_.impactors;
+    for (std::size_t a = 0; a < imps.size(); ++a)
+      for (std::size_t b = a + 1; b < imps.size(); ++b) {
+        const Eigen::Vector3d offset = imps[b].position - imps[a].position;
+        const double ra = imps[a].shape->bounding_radius(), rb = imps[b].shape->bounding_radius();
+        if (offset.norm() >= ra + rb) continue;
+        const double depth = rigid::overlap_depth(rigid::collision_solid(*imps[a].shape).rotated(imps[a].orientation),
+                                                  rigid::collision_solid(*imps[b].shape).rotated(imps[b].orientation), offset);
+        if (depth > 1e-9 * std::min(ra, rb))
+          problem(impactor_nodes_[b], "[[impactor]] '" + imps[a].name + "' and [[impactor]] '" + imps[b].name +
+                                          "' overlap at t = 0 by " + number_text(depth) +
+                                          " m (the depth of their convex hulls): accepted impactors that start apart, "
+                                          "e.g. with other keys 'position'");
+      }
   }
 
   // [sequence]: the plan of the impacts, drawn values drawn here (so `grit check` and the run see the
@@ -1262,6 +1298,7 @@ class Loader {
   toml::table& root_;
   int dimension_ = 0;
   Problems problems_;
+  std::vector<const toml::node*> impactor_nodes_;  // the [[impactor]] table of each scene_.impactors entry
   Scene scene_;
   MaterialsFile materials_;
   toml::table material_table_;
@@ -1272,7 +1309,12 @@ class Loader {
 Scene load_scene(const std::filesystem::path& file, std::span<const std::string> overrides) {
   const std::string display = file.string();
   std::string text;
-  if (!read_bytes(file, text)) throw SceneError(display + ": scene file not found");
+  if (!read_bytes(file, text)) {
+    const std::string why = not_a_file(file);
+    throw SceneError(display + ": " +
+                     (why == "file not found" ? std::string("scene file not found")
+                                              : (why.empty() ? std::string("cannot be read") : why) + ": accepted a scene file (TOML)"));
+  }
   toml::table root;
   try {
     root = toml::parse(text, display);

@@ -54,9 +54,14 @@ std::string effects_words(const KeySpec& spec) {
 MaterialsFile read_materials_file(const std::filesystem::path& path) {
   MaterialsFile file;
   file.display = path.string();
+  // Checked before opening: opening a FIFO would wait for a writer.
+  std::error_code status;
+  if (!std::filesystem::is_regular_file(path, status))
+    throw SceneError(file.display + (std::filesystem::exists(path, status)
+                                         ? ": is a folder or a FIFO, socket or device: accepted a materials file (TOML)"
+                                         : ": materials file not found"));
   std::ifstream in(path, std::ios::binary);
-  if (!std::filesystem::is_regular_file(path) || !in)
-    throw SceneError(file.display + ": materials file not found");
+  if (!in) throw SceneError(file.display + ": materials file cannot be read");
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   try {
     file.root = toml::parse(text, file.display);

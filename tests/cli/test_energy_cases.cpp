@@ -80,3 +80,24 @@ TEST(EnergyCases, MonitorStopsUnpaidPlasticWork) {
   EXPECT_EQ(v->particle, static_cast<long>(p.id[i]));
   EXPECT_NE(v->message().find("plastic work"), std::string::npos) << v->message();
 }
+
+// XSPH at its default epsilon 0.5 on the oblique impact: positions once moved with the smoothed
+// velocity while the contact's work used the particle's own, and the penalty springs created 5% of
+// the impact energy within 1 us (issue 17). Particles in contact now move with their own velocity:
+// the run passes the monitor to the end with the contact's books closed (contact error: the
+// penalty springs' leap-frog error, well under 1% of the impact energy).
+TEST(EnergyCases, XsphAtItsDefaultKeepsTheContactEnergyConsistent) {
+  const std::vector<std::string> xsph = {"effects=[\"elasticity\", \"plasticity\", \"artificial_viscosity\", \"kgc\", \"xsph\"]"};
+  const scene::Scene sc = scene::load_scene(std::filesystem::path(GRIT_TEST_DIR) / "kgc_square_2d.toml", xsph);
+  ASSERT_EQ(sc.target.model.numerics.xsph_epsilon, 0.5);
+  coupling::World<2> world = make_world<2>(sc);
+  coupling::StabilityMonitor<2> monitor(world, sc.stability);
+  while (world.time() < *sc.end.time) {
+    world.step();
+    monitor.enforce(world);
+  }
+  const coupling::EnergyBudget e = world.energy();
+  EXPECT_LT(monitor.extremes().max_energy_growth, 0.01);
+  EXPECT_LT(std::abs(e.contact_error()), 0.01 * e.initial_total);
+  EXPECT_LT(std::abs(e.balance_error()), 1e-10 * e.initial_total);
+}

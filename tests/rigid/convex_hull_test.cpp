@@ -117,5 +117,29 @@ TEST(ConvexHull, ShippedShapesConvexOrNot) {
   expect_well_formed(collision_solid(notched));
 }
 
+// Overlap depth by separating axes: two 2 mm squares (prisms) at the same place overlap by their
+// side; moved by half a side, by half; moved apart, by minus the gap. Two unit cubes turned 45 deg
+// about different axes meet edge to edge: the face normals alone would see an overlap where they
+// are apart; the edge axes must separate them.
+TEST(ConvexHull, OverlapDepthIsTheLeastSeparatingTranslation) {
+  const ConvexPolyhedron square = collision_solid(Shape::polygon(testing::square_vertices(2e-3)));
+  EXPECT_NEAR(overlap_depth(square, square, Eigen::Vector3d::Zero()), 2e-3, 1e-15);
+  EXPECT_NEAR(overlap_depth(square, square, Eigen::Vector3d(1e-3, 0.0, 0.0)), 1e-3, 1e-15);
+  EXPECT_NEAR(overlap_depth(square, square, Eigen::Vector3d(0.5e-3, 1.5e-3, 0.0)), 0.5e-3, 1e-15);
+  EXPECT_NEAR(overlap_depth(square, square, Eigen::Vector3d(2.5e-3, 0.0, 0.0)), -0.5e-3, 1e-15);
+
+  std::vector<Eigen::Vector3d> corners;
+  for (int k = 0; k < 8; ++k) corners.emplace_back(k & 1 ? 0.5 : -0.5, k & 2 ? 0.5 : -0.5, k & 4 ? 0.5 : -0.5);
+  const ConvexPolyhedron cube = convex_hull_3d(corners);
+  // a's edge along z at x = +sqrt(2)/2 (turned 45 deg about z) meets b's edge along y at x =
+  // -sqrt(2)/2 (turned 45 deg about y) when b is sqrt(2) away in x: 0.1 further they are 0.1 apart
+  // along x, 0.1 nearer they overlap by 0.1 along x, and x is no face normal of either.
+  const ConvexPolyhedron a = cube.rotated(Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 4, Eigen::Vector3d::UnitZ())));
+  const ConvexPolyhedron b = cube.rotated(Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 4, Eigen::Vector3d::UnitY())));
+  const double half_diagonal = std::sqrt(0.5);
+  EXPECT_NEAR(overlap_depth(a, b, Eigen::Vector3d(2.0 * half_diagonal + 0.1, 0.0, 0.0)), -0.1, 1e-12);
+  EXPECT_NEAR(overlap_depth(a, b, Eigen::Vector3d(2.0 * half_diagonal - 0.1, 0.0, 0.0)), 0.1, 1e-12);
+}
+
 }  // namespace
 }  // namespace grit::rigid

@@ -1,6 +1,8 @@
 // Bad scenes (tests/scene/bad/): each is an error that names the file and line, the key, and what is
 // accepted.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <string>
 #include <vector>
@@ -212,4 +214,20 @@ TEST(BadScenes, MeshEnclosingTheTargetOverlapsIt) {
 }
 
 }  // namespace
+// A folder or a FIFO given as a shape is named as what it is, not "file not found" (and the FIFO is
+// never opened: that would wait for a writer).
+TEST(BadScenes, AFolderOrAFifoAsAShapeIsNamedAsSuch) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("grit-bad-shape-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir / "folder.xy");
+  ASSERT_EQ(::mkfifo((dir / "pipe.xy").c_str(), 0600), 0);
+  const std::filesystem::path minimal = good_dir() / "minimal_2d.toml";
+  EXPECT_CONTAINS(scene_error(minimal, {"impactor.0.shape=\"" + (dir / "folder.xy").string() + "\""}),
+                  "folder.xy\": is a folder, not a file");
+  EXPECT_CONTAINS(scene_error(minimal, {"impactor.0.shape=\"" + (dir / "pipe.xy").string() + "\""}),
+                  "pipe.xy\": is not a regular file (a FIFO, socket or device)");
+  EXPECT_CONTAINS(scene_error(dir / "pipe.xy"), "is not a regular file (a FIFO, socket or device): accepted a scene file");
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace grit::scene::testing

@@ -119,5 +119,19 @@ TEST(RigidCollisionKeys, TheWorldCollidesAsTheSceneSays) {
   EXPECT_EQ(off->solver().wall_count(), 0u);
 }
 
+// Impactors that overlap at t = 0 are refused, naming both and the depth (once two at one place
+// flew as one body of double mass, and half-overlapping ones left faster than they came): a square
+// on another (depth 4.78 mm, its side), one half over another (2.39 mm); squares a gap apart load.
+TEST(RigidCollisionKeys, ImpactorsOverlappingAtTheStartAreRefused) {
+  const std::string over = "[[impactor]]\nname = \"B\"\nshape = \"SHAPES/square.xy\"\nlength_unit = \"mm\"\ndensity = 7850\n"
+                           "position = [X, 3e-3]\nvelocity = [10.0, -10.0]\n";
+  auto second_at = [&](const std::string& x) { std::string t = over; t.replace(t.find('X'), 1, x); return t; };
+  const std::string same = scene_error(scene_with("overlap_same", kSquare + second_at("-3e-3"), ""));
+  EXPECT_CONTAINS(same, "[[impactor]] 'impactor 0' and [[impactor]] 'B' overlap at t = 0 by 0.00478 m");
+  const std::string half = scene_error(scene_with("overlap_half", kSquare + second_at("-0.61e-3"), ""));
+  EXPECT_CONTAINS(half, "overlap at t = 0 by 0.00239 m");
+  EXPECT_NO_THROW(load(scene_with("apart", kSquare + second_at("2e-3"), "")));
+}
+
 }  // namespace
 }  // namespace grit::scene::testing
