@@ -103,7 +103,8 @@ RunResult run_dimension(const scene::Scene& sc, const RunOptions& o, bool quiet)
               << "\n  every frame written so far, and the state reached, are in " << (o.out / "result.h5").string()
               << "\n  last good checkpoint: "
               << (last_checkpoint_step >= 0 ? checkpoint_path.string() + " (step " + std::to_string(last_checkpoint_step) + ")"
-                                           : std::string("none written (set output.checkpoint_every_steps)"))
+                                           : std::string("none written yet (output.checkpoint_every_seconds, "
+                                                         "output.checkpoint_every_steps)"))
               << "\n";
     return {2, summary};
   }

@@ -1,6 +1,7 @@
 #include "cli/run_loop.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -176,6 +177,18 @@ LoopEnd step_until_end(coupling::World<D>& world, const scene::Scene& sc, LoopSt
   LoopEnd end;
   end.end_reason = "end.time";
   coupling::StabilityMonitor<D> monitor(world, sc.stability);
+  // Wall-clock checkpoints (without checkpoint_every_steps): never more often than 50 times what the
+  // last one took to write, so they cost under 2% of the run.
+  using clock = std::chrono::steady_clock;
+  auto last_save = clock::now();
+  double save_seconds = 0.0;
+  const double every_seconds = sc.output.checkpoint_every_seconds;
+  auto timed_save = [&] {
+    const auto start = clock::now();
+    save();
+    last_save = clock::now();
+    save_seconds = std::chrono::duration<double>(last_save - start).count();
+  };
   try {
     while (true) {
       world.step();
@@ -201,9 +214,13 @@ LoopEnd step_until_end(coupling::World<D>& world, const scene::Scene& sc, LoopSt
         if (by_steps) loop.next_frame_step = world.steps() + *sc.output.every_steps;
       }
       if (frame_due || done || world.steps() % sample_every == 0) write_sample(rec, world, at);
-      const bool periodic = sc.output.checkpoint_every_steps && world.steps() % *sc.output.checkpoint_every_steps == 0;
+      const bool periodic =
+          sc.output.checkpoint_every_steps
+              ? world.steps() % *sc.output.checkpoint_every_steps == 0
+              : every_seconds > 0.0 && std::chrono::duration<double>(clock::now() - last_save).count() >=
+                                           std::max(every_seconds, 50.0 * save_seconds);
       if (periodic || (done && (checkpoint_at_end || end.end_reason == "interrupted"))) {
-        save();
+        timed_save();
         end.last_checkpoint_step = world.steps();
       }
       progress.update(world.time(), world.steps(), done);

@@ -84,8 +84,9 @@ struct LoopEnd {
 };
 
 // Steps until the end condition of sc.end (world time), a stop request or an error. Calls `save`
-// to write a checkpoint every output.checkpoint_every_steps steps, at an interruption, and at the
-// natural end when checkpoint_at_end. An error is caught: the state reached is written as a last
+// to write a checkpoint every output.checkpoint_every_steps steps (without them, every
+// output.checkpoint_every_seconds of wall time, at least 50 times the last write's duration), at an
+// interruption, and at the natural end when checkpoint_at_end. An error is caught: the state reached is written as a last
 // frame and the error is returned as `failure`.
 template <int D>
 LoopEnd step_until_end(coupling::World<D>& world, const scene::Scene& sc, LoopState& loop, output::Recorder& rec,

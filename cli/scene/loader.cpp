@@ -483,6 +483,7 @@ class Loader {
     out.interval = o.optional_real("interval");
     out.every_steps = o.optional_integer("every_steps");
     out.checkpoint_every_steps = o.optional_integer("checkpoint_every_steps");
+    out.checkpoint_every_seconds = o.real("checkpoint_every_seconds");
     out.fields = o.strings("fields");
     if (out.interval && out.every_steps)
       problem(o.node("every_steps"),

@@ -103,6 +103,9 @@ struct OutputSpec {
   std::optional<long> every_steps;     // steps between frames
   std::vector<std::string> fields;     // particle field names (cli/scene/schema.hpp, output_fields)
   std::optional<long> checkpoint_every_steps;
+  // Without checkpoint_every_steps: wall-clock seconds between checkpoints (0: none but at an
+  // interruption and the end), stretched to 50 times the last checkpoint's write time.
+  double checkpoint_every_seconds = 60.0;
 };
 
 struct EndSpec {

@@ -729,9 +729,17 @@ std::vector<KeySpec> build_schema() {
                "always written (the ParaView sidecar needs it), listed or not."));
   add(Key("output.checkpoint_every_steps", T::integer)
           .unit("steps")
-          .optional("none: no checkpoints")
+          .optional("none: every checkpoint_every_seconds of wall time")
           .ge(1)
-          .doc("Steps between checkpoints."));
+          .doc("Steps between checkpoints (deterministic: the same steps on every machine); replaces "
+               "checkpoint_every_seconds."));
+  add(Key("output.checkpoint_every_seconds", T::real)
+          .unit("s")
+          .def("60.0")
+          .ge(0)
+          .doc("Without checkpoint_every_steps: wall-clock seconds between checkpoints, stretched to at least 50 "
+               "times the last checkpoint's write time, so that checkpoints cost under 2% of the run; 0: none "
+               "(only at an interruption and at the end)."));
 
   // ---- [end] ----
   add(Key("end.time", T::real).unit("s").optional("none: give after_contact instead").gt(0).doc("Stop at this time."));

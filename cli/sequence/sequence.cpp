@@ -420,7 +420,8 @@ RunResult SequenceRun<D>::run() {
               << " s after its launch, step " << world_->steps() << ": " << end.failure << "\n  every frame written so far, "
               << "and the state reached, are in " << (o_.out / "result.h5").string() << "; the impacts before it are in "
               << (o_.out / "sequence.csv").string() << "\n  last good checkpoint: " << checkpoint_path_.string()
-              << " (written at the launch of an impact, and every output.checkpoint_every_steps steps)\n";
+              << " (written at the launch of an impact, and every output.checkpoint_every_seconds of wall time or "
+                 "output.checkpoint_every_steps steps)\n";
     return {2, s};
   }
   if (inside) {

@@ -11,8 +11,8 @@
 //
 // Checkpoints (DIR/checkpoint.grit) hold the sequence's state, the particles at the launch of the
 // impact in progress and the world's state, so that --restart continues bit-identically inside an
-// impact or between two; one is written after every launch, every output.checkpoint_every_steps
-// steps and at Ctrl-C.
+// impact or between two; one is written after every launch, every output.checkpoint_every_seconds
+// of wall time (or checkpoint_every_steps steps) and at Ctrl-C.
 #include <ostream>
 
 #include "cli/commands.hpp"

@@ -92,7 +92,7 @@ std::string run_job(const std::string& job) {
     const fs::path checkpoint = o.out / "checkpoint.grit";
     std::string message;
     // A run stopped half-way continues from its checkpoint (written when it was interrupted, or
-    // every output.checkpoint_every_steps): the restart is bit-identical to an uninterrupted run.
+    // every output.checkpoint_every_seconds or _steps): the restart is bit-identical to an uninterrupted run.
     if (fs::exists(checkpoint) && fs::exists(o.out / "result.h5")) {
       cli::RunOptions again = o;
       again.restart = checkpoint;

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "cli/commands.hpp"
+#include "cli/scene/scene.hpp"
 #include <unistd.h>
 
 namespace fs = std::filesystem;
@@ -104,6 +105,23 @@ TEST(GritRun, DivergenceStopsWithADiagnosisAndKeepsTheOutput) {
   // The frame of the state reached is in the sidecar after the regular ones.
   const std::string xdmf = read(o.out / "result.xdmf");
   EXPECT_NE(xdmf.find("<Time "), std::string::npos);
+  fs::remove_all(o.out);
+}
+
+// Checkpoints are written by default, by wall time (issue 17: once opt-in, so a SIGKILL left nothing
+// to resume from). With a tiny interval the run leaves one behind before the divergence, which the
+// stability stop names; the default is 60 s.
+TEST(GritRun, CheckpointsAreWrittenByWallTimeWithoutBeingAskedFor) {
+  RunOptions o;
+  o.scene = GRIT_TEST_SCENE;
+  o.out = fresh_dir("wall-checkpoints");
+  o.overrides = {"stability.max_density_ratio=1.001", "output.checkpoint_every_seconds=1e-9"};
+  const grit::cli::RunResult r = grit::cli::run_scene_result(o, true);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(fs::exists(o.out / "checkpoint.grit"));
+  RunOptions d;
+  d.scene = GRIT_TEST_SCENE;
+  EXPECT_EQ(grit::scene::load_scene(d.scene).output.checkpoint_every_seconds, 60.0);
   fs::remove_all(o.out);
 }
 
