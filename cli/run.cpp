@@ -26,7 +26,7 @@ namespace grit::cli {
 
 namespace {
 
-constexpr std::uint64_t checkpoint_magic = 0x31504b4354495247ull;  // "GRITCKP1"
+constexpr std::uint64_t checkpoint_magic = 0x32504b4354495247ull;  // "GRITCKP2" (LoopState with the extra-frame flags)
 
 std::vector<std::byte> checkpoint_payload(const LoopState& loop, const std::vector<std::uint8_t>& world) {
   sph::ByteWriter out;
@@ -62,7 +62,8 @@ RunResult run_dimension(const scene::Scene& sc, const RunOptions& o, bool quiet)
     world.restore_state(state);
     loop = saved;
   }
-  output::Recorder rec = o.restart ? output::Recorder::resume(o.out, D, world.time()) : output::Recorder::create(o.out, D);
+  output::Recorder rec = o.restart ? output::Recorder::resume(o.out, D, {world.time(), !loop.extra_frame, !loop.extra_sample})
+                                   : output::Recorder::create(o.out, D);
   rec.set_attribute("grit_version", GRIT_VERSION);
   rec.set_attribute("scene", sc.file.string());
   rec.set_attribute("scene_hash", sc.hash_hex());

@@ -209,11 +209,15 @@ LoopEnd step_until_end(coupling::World<D>& world, const scene::Scene& sc, LoopSt
       if (!done && StopOnSignal::requested()) done = true, end.end_reason = "interrupted";
       if (frame_due || done) {
         write_frame(rec, world, sc, at, scratch);
+        loop.extra_frame = !frame_due;
         if (by_interval)
           while (loop.next_frame_time <= world.time()) loop.next_frame_time += *sc.output.interval;
         if (by_steps) loop.next_frame_step = world.steps() + *sc.output.every_steps;
       }
-      if (frame_due || done || world.steps() % sample_every == 0) write_sample(rec, world, at);
+      if (frame_due || done || world.steps() % sample_every == 0) {
+        write_sample(rec, world, at);
+        loop.extra_sample = !(frame_due || world.steps() % sample_every == 0);
+      }
       const bool periodic =
           sc.output.checkpoint_every_steps
               ? world.steps() % *sc.output.checkpoint_every_steps == 0

@@ -23,6 +23,9 @@ struct LoopState {
   bool contact_seen = false;
   int quiet_steps = 0;
   double end_time = std::numeric_limits<double>::quiet_NaN();  // set once contact has ended
+  // The last frame and sample were written off schedule, only because the run stopped: a restart
+  // from the checkpoint taken then drops them (output::Recorder::ResumePoint).
+  bool extra_frame = false, extra_sample = false;
 };
 
 // Where a world's clock starts in the output: frames and samples are written at `time` + world

@@ -237,6 +237,11 @@ Recorder Recorder::create(const fs::path& directory, int dimension, RecorderOpti
 }
 
 Recorder Recorder::resume(const fs::path& directory, int dimension, double resume_time, RecorderOptions options) {
+  return resume(directory, dimension, ResumePoint{resume_time}, options);
+}
+
+Recorder Recorder::resume(const fs::path& directory, int dimension, ResumePoint at, RecorderOptions options) {
+  const double resume_time = at.time;
   auto s = State::make(directory, dimension, options);
   h5::QuietErrors quiet;
   if (!fs::exists(s->h5)) throw OutputError(s->h5.string() + ": cannot resume: the file does not exist");
@@ -247,7 +252,9 @@ Recorder Recorder::resume(const fs::path& directory, int dimension, double resum
   // Keep the samples and frames up to resume_time.
   if (auto time = s->series.find("time"); time != s->series.end()) {
     const auto& t = time->second.values;
-    s->samples = static_cast<std::size_t>(std::find_if(t.begin(), t.end(), [&](double v) { return v > resume_time; }) - t.begin());
+    s->samples = static_cast<std::size_t>(
+        std::find_if(t.begin(), t.end(), [&](double v) { return v > resume_time || (!at.keep_sample && v == resume_time); }) -
+        t.begin());
     for (auto& [name, series] : s->series) series.values.resize(std::min(series.values.size(), s->samples * series.components));
   }
   for (std::size_t i = 0; i < stored.frames; ++i) {
@@ -255,7 +262,7 @@ Recorder Recorder::resume(const fs::path& directory, int dimension, double resum
     Handle file = open_file(path);
     XdmfFrame frame{frame_name(i), frame_file_name(i), h5::read_double_attribute(file.get(), "time", path),
                     static_cast<std::size_t>(h5::read_int_attribute(file.get(), "particle_count", path)), {}};
-    if (frame.time > resume_time) break;
+    if (frame.time > resume_time || (!at.keep_frame && frame.time == resume_time)) break;
     for (const std::string& field : link_names(file.get(), path)) {
       Handle dataset(check(H5Dopen2(file.get(), field.c_str(), H5P_DEFAULT), path, "cannot open " + field), H5Dclose);
       const auto dims = extent(dataset.get());
@@ -356,6 +363,10 @@ void Recorder::end_frame() {
   close_file(s.frame_file, s.frame_tmp);
   s.in_frame = false;
   rename_file(s.frame_tmp, s.frame_path);  // the frame file is complete or absent
+  // Fields by name, the order a resumed run reads them back in (HDF5 lists links by name): a resumed
+  // run's sidecar is then byte-identical to an uninterrupted one's.
+  std::sort(s.current.fields.begin(), s.current.fields.end(),
+            [](const XdmfField& a, const XdmfField& b) { return a.name < b.name; });
   s.frames.push_back(std::move(s.current));
   s.store.commit(s.frames, s.series);
   write_xdmf(s.xdmf, s.dimension, s.frames);

@@ -46,6 +46,15 @@ class Recorder {
   // frames and samples later than resume_time are removed, numbering continues after the rest.
   static Recorder resume(const std::filesystem::path& directory, int dimension, double resume_time,
                          RecorderOptions options = {});
+  // The same, dropping the frame and the sample at resume_time where they were written off schedule
+  // (at a stop), so that a resumed run's output equals an uninterrupted one's.
+  struct ResumePoint {
+    double time = 0.0;         // s: the checkpoint's time
+    bool keep_frame = true;    // the frame at `time`, if there is one
+    bool keep_sample = true;   // the time-series row at `time`, if there is one
+  };
+  static Recorder resume(const std::filesystem::path& directory, int dimension, ResumePoint at,
+                         RecorderOptions options = {});
 
   Recorder(Recorder&&) noexcept;
   Recorder& operator=(Recorder&&) noexcept;

@@ -27,7 +27,7 @@ namespace grit::cli {
 
 namespace {
 
-constexpr std::uint64_t sequence_magic = 0x3151455354495247ull;  // "GRITSEQ1"
+constexpr std::uint64_t sequence_magic = 0x3251455354495247ull;  // "GRITSEQ2" (LoopState with the extra-frame flags)
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
 // The sequence's own progress, carried by checkpoints as raw bytes.
@@ -305,8 +305,9 @@ template <int D>
 RunResult SequenceRun<D>::run() {
   const std::size_t impacts = seq_.impacts.size();
   const bool resumed = o_.restart.has_value();
-  output::Recorder rec = resumed ? output::Recorder::resume(o_.out, D, clock_.time + world_->time())
-                                 : output::Recorder::create(o_.out, D);
+  output::Recorder rec =
+      resumed ? output::Recorder::resume(o_.out, D, {clock_.time + world_->time(), !loop_.extra_frame, !loop_.extra_sample})
+              : output::Recorder::create(o_.out, D);
   rec.set_attribute("grit_version", GRIT_VERSION);
   rec.set_attribute("scene", sc_.file.string());
   rec.set_attribute("scene_hash", sc_.hash_hex());

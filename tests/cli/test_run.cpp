@@ -3,13 +3,17 @@
 // uninterrupted run ends.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "cli/commands.hpp"
 #include "cli/scene/scene.hpp"
+#include "tests/output/python.hpp"
 #include <unistd.h>
 
 namespace fs = std::filesystem;
@@ -133,7 +137,7 @@ TEST(GritRun, RestartFromCheckpointEndsWhereTheUninterruptedRunEnds) {
 
   RunOptions first_half = straight;
   first_half.out = fresh_dir("halves");
-  first_half.overrides = {"end.time=1.5e-6"};
+  first_half.overrides = {"end.time=1.3e-6"};
   ASSERT_EQ(grit::cli::run_scene(first_half), 0);
   RunOptions second_half = straight;
   second_half.out = first_half.out;
@@ -144,6 +148,25 @@ TEST(GritRun, RestartFromCheckpointEndsWhereTheUninterruptedRunEnds) {
   for (const char* key : {"steps", "simulated_time_s", "rebound_velocity", "angular_velocity", "plastic_work",
                           "contact_work", "target_internal"})
     EXPECT_EQ(member(a, key), member(b, key)) << key;
+  // The same frames under the same names, and the same series rows: the frame and the sample the
+  // first half wrote at its stop (1.3 us, off the 0.5 us schedule) are gone (issue 17).
+  EXPECT_EQ(read(straight.out / "result.xdmf"), read(second_half.out / "result.xdmf"));
+  std::vector<std::string> frames_a, frames_b;
+  for (const auto& e : fs::directory_iterator(straight.out / "frames")) frames_a.push_back(e.path().filename());
+  for (const auto& e : fs::directory_iterator(second_half.out / "frames")) frames_b.push_back(e.path().filename());
+  std::sort(frames_a.begin(), frames_a.end());
+  std::sort(frames_b.begin(), frames_b.end());
+  EXPECT_EQ(frames_a, frames_b);
+  if (grit::output::testing::python_has("h5py, numpy")) {
+    const std::string check =
+        std::string(grit::output::testing::system_python) +
+        " -c \"import h5py, numpy as np, sys; a = h5py.File(sys.argv[1])['time_series']; b = h5py.File(sys.argv[2])"
+        "['time_series']; n = []; a.visit(n.append); bad = [k for k in n if isinstance(a[k], h5py.Dataset) and not "
+        "np.array_equal(a[k][:], b[k][:], equal_nan=True)]; print(bad); sys.exit(1 if bad else 0)\" " +
+        (straight.out / "result.h5").string() + " " + (second_half.out / "result.h5").string();
+    std::string output;
+    EXPECT_EQ(grit::output::testing::run_command(check, output), 0) << "series that differ: " << output;
+  }
   // A checkpoint from another physical model is refused.
   RunOptions other = second_half;
   other.overrides = {"impactor.0.speed=41.0"};
