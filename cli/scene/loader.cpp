@@ -972,6 +972,10 @@ class Loader {
           imp.angular_velocity[2] = as_real(*w);
         else
           for (int d = 0; d < 3; ++d) imp.angular_velocity[d] = as_real(*w->as_array()->get(d));
+        if (const double surface = imp.angular_velocity.norm() * imp.shape->bounding_radius(); !(surface <= kMaxSpeed))
+          problem(w, "key '" + s.name("angular_velocity") + "' spins the impactor's surface at " + number_text(surface) +
+                         " m/s (|omega| times its bounding radius " + number_text(imp.shape->bounding_radius()) +
+                         " m): accepted at most " + number_text(kMaxSpeed) + " m/s");
       }
       if (!problems_.empty()) continue;
 

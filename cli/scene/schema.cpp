@@ -30,11 +30,6 @@ std::string preset_text() {
 
 
 constexpr double inf = std::numeric_limits<double>::infinity();
-// Physical bounds that catch typing slips before step 0 (docs/decisions.md): no solid is denser
-// than 1e5 kg/m^3 (osmium: 22 590), and at 10 km/s no grain stays rigid and no penalty contact
-// holds (erosion impacts are 1-1000 m/s, Taylor bars up to 400 m/s).
-constexpr double kMaxDensity = 1e5;  // kg/m^3
-constexpr double kMaxSpeed = 1e4;    // m/s
 
 
 // A small builder so that each key of the table below reads as one statement.
@@ -742,16 +737,23 @@ std::vector<KeySpec> build_schema() {
                "(only at an interruption and at the end)."));
 
   // ---- [end] ----
-  add(Key("end.time", T::real).unit("s").optional("none: give after_contact instead").gt(0).doc("Stop at this time."));
+  add(Key("end.time", T::real)
+          .unit("s")
+          .optional("none: give after_contact instead")
+          .gt(0)
+          .le(kMaxSimulatedTime)
+          .doc("Stop at this time."));
   add(Key("end.after_contact", T::real)
           .unit("s")
           .optional("none: give time instead")
           .ge(0)
+          .le(kMaxSimulatedTime)
           .doc("Stop this long after the end of contact (no contact pair for contact_free_steps steps)."));
   add(Key("end.max_time", T::real)
           .unit("s")
           .optional("required with after_contact")
           .gt(0)
+          .le(kMaxSimulatedTime)
           .doc("With after_contact: stop here at the latest (e.g. when the impactor never touches or sticks)."));
   add(Key("end.contact_free_steps", T::integer)
           .unit("steps")

@@ -92,6 +92,16 @@ struct OutputField {
 std::span<const OutputField> output_fields();
 
 // Markers around the generated part of docs/scenes.md.
+// Physical bounds that catch typing slips before step 0 (docs/decisions.md): no solid is denser
+// than 1e5 kg/m^3 (osmium: 22 590), and at 10 km/s no grain stays rigid and no penalty contact
+// holds (erosion impacts are 1-1000 m/s, Taylor bars up to 400 m/s). The speed bound holds for the
+// centre of mass and for the spin's surface speed |omega| R alike.
+inline constexpr double kMaxDensity = 1e5;  // kg/m^3
+inline constexpr double kMaxSpeed = 1e4;    // m/s
+// An impact lasts microseconds and a step nanoseconds: one second of simulated time is 1e8-1e9
+// steps, years of wall time, so a longer end is a slip too.
+inline constexpr double kMaxSimulatedTime = 1.0;  // s
+
 inline constexpr std::string_view reference_begin_marker =
     "<!-- BEGIN GENERATED KEY REFERENCE: edit cli/scene/schema.cpp, then run grit_scene_doc docs/scenes.md -->";
 inline constexpr std::string_view reference_end_marker = "<!-- END GENERATED KEY REFERENCE -->";

@@ -26,3 +26,8 @@ grit_test(test_arguments SOURCES test_arguments.cpp LIBS grit_app)
 add_dependencies(test_arguments grit)
 target_compile_definitions(test_arguments PRIVATE GRIT_EXECUTABLE="$<TARGET_FILE:grit>"
   GRIT_TEST_SCENE="${CMAKE_CURRENT_SOURCE_DIR}/small_impact.toml")
+
+# The scene fuzzer's short deterministic set (issue 17; the long campaign: docs/stability.md).
+grit_test(test_fuzz SOURCES test_fuzz.cpp LIBS grit_app)
+add_dependencies(test_fuzz grit)
+target_compile_definitions(test_fuzz PRIVATE GRIT_EXECUTABLE="$<TARGET_FILE:grit>" GRIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -90,13 +90,22 @@ TEST(GritRun, SummaryCarriesTheSceneInputs) {
   fs::remove_all(o.out);
 }
 
-// A run that leaves the stability limits stops with a diagnosis and keeps its output: here a
-// density limit no impact can keep (rho/rho0 <= 1.001: the contact compresses the surface by ~1%).
-TEST(GritRun, DivergenceStopsWithADiagnosisAndKeepsTheOutput) {
+// The small impact under a density limit no impact can keep (rho/rho0 <= 1.001: the contact
+// compresses the surface by ~1%), so that it leaves the stability limits; `checkpoints` says when
+// it writes them.
+namespace {
+RunOptions diverging(const std::string& name, const std::string& checkpoints) {
   RunOptions o;
   o.scene = GRIT_TEST_SCENE;
-  o.out = fresh_dir("diverging");
-  o.overrides = {"stability.max_density_ratio=1.001", "output.checkpoint_every_steps=50"};
+  o.out = fresh_dir(name);
+  o.overrides = {"stability.max_density_ratio=1.001", checkpoints};
+  return o;
+}
+}  // namespace
+
+// A run that leaves the stability limits stops with a diagnosis and keeps its output.
+TEST(GritRun, DivergenceStopsWithADiagnosisAndKeepsTheOutput) {
+  const RunOptions o = diverging("diverging", "output.checkpoint_every_steps=50");
   const grit::cli::RunResult r = grit::cli::run_scene_result(o, true);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.summary.end_reason, "error");
@@ -116,16 +125,10 @@ TEST(GritRun, DivergenceStopsWithADiagnosisAndKeepsTheOutput) {
 // to resume from). With a tiny interval the run leaves one behind before the divergence, which the
 // stability stop names; the default is 60 s.
 TEST(GritRun, CheckpointsAreWrittenByWallTimeWithoutBeingAskedFor) {
-  RunOptions o;
-  o.scene = GRIT_TEST_SCENE;
-  o.out = fresh_dir("wall-checkpoints");
-  o.overrides = {"stability.max_density_ratio=1.001", "output.checkpoint_every_seconds=1e-9"};
-  const grit::cli::RunResult r = grit::cli::run_scene_result(o, true);
-  EXPECT_EQ(r.exit_code, 2);
+  const RunOptions o = diverging("wall-checkpoints", "output.checkpoint_every_seconds=1e-9");
+  EXPECT_EQ(grit::cli::run_scene_result(o, true).exit_code, 2);
   EXPECT_TRUE(fs::exists(o.out / "checkpoint.grit"));
-  RunOptions d;
-  d.scene = GRIT_TEST_SCENE;
-  EXPECT_EQ(grit::scene::load_scene(d.scene).output.checkpoint_every_seconds, 60.0);
+  EXPECT_EQ(grit::scene::load_scene(GRIT_TEST_SCENE).output.checkpoint_every_seconds, 60.0);
   fs::remove_all(o.out);
 }
 
