@@ -165,6 +165,18 @@ void start_loop(output::Recorder& rec, const coupling::World<D>& world, const sc
   loop.next_frame_step = sc.output.every_steps ? *sc.output.every_steps : std::numeric_limits<long>::max();
 }
 
+namespace {
+
+// Advances `next` by whole intervals past `now`. Step by step as always (so frame times keep their
+// bits), but an interval far below the time step (1e-300 s: it vanished in the sum, and the loop
+// never ended) jumps straight to the first multiple after `now`.
+void next_frame_after(double& next, double interval, double now) {
+  for (int k = 0; next <= now && k < 1000; ++k) next += interval;
+  if (next <= now) next = std::max(std::nextafter(now, INFINITY), (std::floor(now / interval) + 1.0) * interval);
+}
+
+}  // namespace
+
 template <int D>
 LoopEnd step_until_end(coupling::World<D>& world, const scene::Scene& sc, LoopState& loop, output::Recorder& rec,
                        const Timeline& at, Progress& progress, bool checkpoint_at_end,
@@ -211,7 +223,7 @@ LoopEnd step_until_end(coupling::World<D>& world, const scene::Scene& sc, LoopSt
         write_frame(rec, world, sc, at, scratch);
         loop.extra_frame = !frame_due;
         if (by_interval)
-          while (loop.next_frame_time <= world.time()) loop.next_frame_time += *sc.output.interval;
+          next_frame_after(loop.next_frame_time, *sc.output.interval, world.time());
         if (by_steps) loop.next_frame_step = world.steps() + *sc.output.every_steps;
       }
       if (frame_due || done || world.steps() % sample_every == 0) {

@@ -7,7 +7,8 @@ Each case takes one shipped scene (cases/*.toml but materials.toml), applies one
 mutations and runs `grit check` on it; where the check passes it runs a few steps (end.time set to
 --steps-time). A case passes when grit exits 0 or with an error it explains (exit 1 or 2 from the
 loader or the run, or a command-line refusal), within the timeout, and a run that exits 0 has no
-non-finite number in its summary's energy and kinematics. It fails on a crash (a signal, or an exit
+non-finite number in its summary's energy and kinematics. A valid scene of more than --max-particles
+particles (a mutated extent) is checked but not run: it would only take long. It fails on a crash (a signal, or an exit
 status of 128 or more), a hang (--timeout seconds), an exit 0 with a non-finite number, or an error
 that names no file, key or line. Mutations:
 
@@ -30,6 +31,7 @@ import json
 import math
 import os
 import random
+import re
 import shutil
 import struct
 import subprocess
@@ -223,7 +225,7 @@ def run(command, timeout):
         return None, ""
 
 
-def one_case(index, rng, grit, work, scenes, steps_time, timeout):
+def one_case(index, rng, grit, work, scenes, steps_time, timeout, max_particles):
     source = rng.choice(scenes)
     with open(source, "rb") as f:
         doc = tomllib.load(f)
@@ -261,6 +263,11 @@ def one_case(index, rng, grit, work, scenes, steps_time, timeout):
     verdict = judge("check", code, text, what)
     if verdict or code != 0:
         return verdict, "refused" if not verdict else "failed"
+    # A valid but large target (a mutated extent) only takes long: checked, not run.
+    found = re.search(r"ok \(\dD, (\d+) particles", text)
+    if found and int(found.group(1)) > max_particles:
+        shutil.rmtree(folder, ignore_errors=True)
+        return None, "checked only"
     out = os.path.join(folder, "out")
     code, text = run([grit, "run", scene, "--out", out, "--threads", "1"], timeout)
     verdict = judge("run", code, text, what)
@@ -297,19 +304,22 @@ def main():
     parser.add_argument("--work", default="/tmp/grit-fuzz")
     parser.add_argument("--steps-time", type=float, default=3e-8, help="end.time of the runs (s): a few steps")
     parser.add_argument("--timeout", type=float, default=60.0, help="seconds per grit call")
+    parser.add_argument("--max-particles", type=int, default=200000,
+                        help="scenes with more particles are checked but not run (they would only take long)")
     args = parser.parse_args()
     scenes = sorted(p for p in glob.glob(os.path.join(CASES, "*.toml")) if not p.endswith("materials.toml"))
     rng = random.Random(args.seed)
     os.makedirs(args.work, exist_ok=True)
-    counts = {"refused": 0, "ran": 0, "stopped": 0, "failed": 0}
+    counts = {"refused": 0, "checked only": 0, "ran": 0, "stopped": 0, "failed": 0}
     for index in range(args.cases):
         verdict, outcome = one_case(index, random.Random(rng.getrandbits(64)), args.grit, args.work, scenes,
-                                    args.steps_time, args.timeout)
+                                    args.steps_time, args.timeout, args.max_particles)
         counts[outcome] += 1
         if verdict:
             print(verdict, flush=True)
     print(f"fuzz_scenes: {args.cases} cases (seed {args.seed}): {counts['refused']} refused by grit check, "
-          f"{counts['ran']} ran, {counts['stopped']} stopped with an error, {counts['failed']} failed")
+          f"{counts['checked only']} checked only (over {args.max_particles} particles), {counts['ran']} ran, "
+          f"{counts['stopped']} stopped with an error, {counts['failed']} failed")
     sys.exit(1 if counts["failed"] else 0)
 
 

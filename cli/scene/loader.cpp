@@ -554,6 +554,7 @@ class Loader {
     TargetSpec& target = scene_.target;
     const int D = dimension_;
     bool box_ok = true;
+    double total = 1.0;  // particles, counted in double: an int per axis would overflow first
     for (const char* key : {"lower", "upper"})
       if (!t.has(key)) {
         problems_.add(t.table(), display_,
@@ -586,12 +587,12 @@ class Loader {
         box_ok = false;
         continue;
       }
-      target.particle_count[d] = static_cast<int>(whole);
+      total *= whole;
+      if (whole <= 1e9) target.particle_count[d] = static_cast<int>(whole);  // larger: refused below
     }
-    if (box_ok && static_cast<double>(target.particle_total()) > 1e9)
+    if (box_ok && total > 1e9)
       problem(t.node("resolution"), "key 'target.resolution' = " + format_value(*t.node("resolution")) + " gives " +
-                                        number_text(static_cast<double>(target.particle_total())) +
-                                        " particles: accepted at most 1e9 (is the resolution in m?)");
+                                        number_text(total) + " particles: accepted at most 1e9 (is the resolution in m?)");
 
     // Clamped faces and their thickness.
     const double smoothing_ratio = target.model.numerics.smoothing_ratio;
@@ -1166,6 +1167,9 @@ class Loader {
     lo = lo.cwiseMax(t.lower), hi = hi.cwiseMin(t.upper);
     long first[3] = {0, 0, 0}, last[3] = {0, 0, 0};
     for (int d = 0; d < D; ++d) {
+      // Clipped to the target first, so the site indices below stay small (an impactor 1e18 m
+      // away once overflowed them into a loop without end).
+      if (!(lo[d] <= hi[d])) return std::nullopt;
       first[d] = static_cast<long>(std::floor((lo[d] - origin[d]) / t.resolution - 0.5));
       last[d] = static_cast<long>(std::ceil((hi[d] - origin[d]) / t.resolution - 0.5));
       if (first[d] > last[d]) return std::nullopt;

@@ -132,6 +132,19 @@ TEST(GritRun, CheckpointsAreWrittenByWallTimeWithoutBeingAskedFor) {
   fs::remove_all(o.out);
 }
 
+// Found by the scene fuzzer: a frame interval of 1e-300 s vanished when added to the frame clock,
+// and the loop that advances it never ended. Now a frame every step, and the run ends.
+TEST(GritRun, AFrameIntervalFarBelowTheTimeStepWritesEveryStepAndEnds) {
+  RunOptions o;
+  o.scene = GRIT_TEST_SCENE;
+  o.out = fresh_dir("tiny-interval");
+  o.overrides = {"output.interval=1e-300", "end.time=2e-8"};
+  const grit::cli::RunResult r = grit::cli::run_scene_result(o, true);
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_EQ(r.summary.end_reason, "end.time");
+  fs::remove_all(o.out);
+}
+
 TEST(GritRun, RestartFromCheckpointEndsWhereTheUninterruptedRunEnds) {
   RunOptions straight;
   straight.scene = GRIT_TEST_SCENE;

@@ -93,6 +93,13 @@ TEST(SceneOverrides, PhysicallyImpossibleValuesAreRefusedUpFront) {
   }
 }
 
+// Found by the scene fuzzer: an impactor 1e18 m away once overflowed the loader's site search into a
+// loop without end, and an extent of 1e300 m overflowed the per-axis particle count past the limit.
+TEST(SceneOverrides, FarImpactorsAndHugeTargetsAreHandledAtOnce) {
+  EXPECT_NO_THROW(load(kMinimal, {"impactor.0.gap=1e18"}));
+  EXPECT_CONTAINS(scene_error(kMinimal, {"target.upper=[1e300, 1e-3]"}), "particles: accepted at most 1e9");
+}
+
 TEST(SceneOverrides, KeysBelowAValueAreAnError) {
   EXPECT_CONTAINS(scene_error(kMinimal, {"target.dimension.x=3"}),
                   "override 'target.dimension.x=3': 'target.dimension' = 2 is not a table");
