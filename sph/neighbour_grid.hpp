@@ -6,6 +6,8 @@
 // The result is a full (both-ways) compressed neighbour list: every particle owns the list of
 // particles within the radius, so pair loops run per particle with no write conflicts, and the
 // order of each list is fixed by the grid, not by the thread count.
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -33,6 +35,17 @@ class NeighbourGrid {
   template <class F>
   void for_each_in_box(const Vec<D>& lo, const Vec<D>& hi, F&& f) const {
     if (sorted_.empty()) return;
+    // A box of more cells than there are particles (a huge impactor over a small target: 1e14 cells
+    // once) is scanned particle by particle instead, in the same sorted order.
+    double cells = 1.0;
+    for (int d = 0; d < D; ++d) cells *= std::max(0.0, std::floor((hi[d] - lo[d]) / radius_) + 2.0);
+    if (!(cells <= static_cast<double>(sorted_.size()))) {
+      for (std::size_t s = 0; s < sorted_.size(); ++s) {
+        const Vec<D>& x = sorted_position_[s];
+        if ((x.array() >= lo.array()).all() && (x.array() <= hi.array()).all()) f(sorted_[s]);
+      }
+      return;
+    }
     const Cell c0 = cell_of(lo), c1 = cell_of(hi);
     if ((c1.array() < c0.array()).any()) return;
     Cell c = c0;

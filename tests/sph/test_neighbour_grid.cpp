@@ -105,3 +105,22 @@ TEST(NeighbourGrid, FarFlungParticlesStayCorrectAndSmall) {
     ASSERT_EQ(got, expected[i]);
   }
 }
+
+// A box query reports each particle inside the box exactly once, for a small box (walked cell by
+// cell) and for one of far more cells than particles (scanned particle by particle: a 2.5 m sphere
+// over a 1.6 mm block once walked 1e14 empty cells).
+TEST(NeighbourGrid, BoxQueryReportsEachParticleInsideOnceWhateverTheBoxSize) {
+  const auto x = random_cloud<3>(2000, 7);
+  NeighbourGrid<3> grid;
+  grid.build(x, 0.05);
+  for (const double half : {0.2, 1e6}) {
+    const Vec<3> lo = Vec<3>::Constant(0.5 - half), hi = Vec<3>::Constant(0.5 + half);
+    std::vector<Index> got;
+    grid.for_each_in_box(lo, hi, [&](Index i) { got.push_back(i); });
+    std::vector<Index> expected;
+    for (std::size_t i = 0; i < x.size(); ++i)
+      if ((x[i].array() >= lo.array()).all() && (x[i].array() <= hi.array()).all()) expected.push_back(static_cast<Index>(i));
+    std::sort(got.begin(), got.end());
+    EXPECT_EQ(got, expected) << "box half-width " << half;
+  }
+}
