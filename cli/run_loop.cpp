@@ -226,9 +226,10 @@ LoopEnd step_until_end(coupling::World<D>& world, const scene::Scene& sc, LoopSt
           next_frame_after(loop.next_frame_time, *sc.output.interval, world.time());
         if (by_steps) loop.next_frame_step = world.steps() + *sc.output.every_steps;
       }
-      if (frame_due || done || world.steps() % sample_every == 0) {
+      const bool sample_due = frame_due || world.steps() % sample_every == 0;
+      if (sample_due || done) {
         write_sample(rec, world, at);
-        loop.extra_sample = !(frame_due || world.steps() % sample_every == 0);
+        loop.extra_sample = !sample_due;
       }
       const bool periodic =
           sc.output.checkpoint_every_steps
