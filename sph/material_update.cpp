@@ -73,7 +73,7 @@ void update_pressure(Particles<D>& p, const Material& material, bool strength) {
           const double rho = p.density[i];
           double pressure = eos.pressure(rho, e);
           if (failed) {
-            pressure = std::max(pressure, 0.0);
+            pressure = failed_pressure(pressure);
           } else if (softens && pressure < 0.0) {
             pressure *= material.damage.strength_fraction(p.damage[i]);  // a softening particle's tension
           }
@@ -139,6 +139,26 @@ void heat_adiabatically(Particles<D>& p, const Material& material) {
   }
 }
 
+namespace {
+
+// A particle that fails enters the failed state at once, not at the next pressure update: its
+// density held at rho_0p(e) and no tension. Under the fracture-energy law the softening band opens
+// before D reaches 1 (the crack's opening smeared over one particle, up to 15 % of its volume), so
+// the state it fails in is dilated; holding it here keeps every failed particle's state, as written
+// and as the next step reads it, the one update_pressure gives (the forces are the same either way:
+// nothing reads density or pressure between here and the next update_pressure but MLS).
+template <int D>
+void enter_failed_state(Particles<D>& p, std::size_t i, const Material& material) {
+  std::visit(
+      [&](const auto& eos) {
+        p.density[i] = std::max(p.density[i], eos.zero_pressure_density(p.specific_internal_energy[i]));
+      },
+      material.eos);
+  p.pressure[i] = failed_pressure(p.pressure[i]);
+}
+
+}  // namespace
+
 template <int D>
 void accumulate_damage(Particles<D>& p, const Material& material, double particle_size) {
   const std::size_t n = p.size();
@@ -169,6 +189,7 @@ void accumulate_damage(Particles<D>& p, const Material& material, double particl
       // that the ledger still says where the deviatoric work went.
       p.fracture_energy[i] += s.squaredNorm() / (4.0 * material.elastic.shear_modulus() * p.density[i]);
       store_deviator(p, i, Eigen::Matrix3d::Zero());
+      enter_failed_state(p, i, material);
     }
   }
 }

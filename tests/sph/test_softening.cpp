@@ -132,3 +132,31 @@ TEST(SofteningDamage, TensionIsSoftenedWithTheYieldStress) {
   update_pressure(p, m, true);
   EXPECT_EQ(p.pressure[0], tension);
 }
+
+// The softening band opens before it fails (up to ~15 % of a particle's volume in the cloud case),
+// so a particle fails dilated. It must enter the failed state in the step it fails, not at the next
+// pressure update: density held at the zero-pressure density rho_0p(e), no tension, no deviator.
+TEST(SofteningDamage, AParticleFailsIntoTheHeldStateAtOnce) {
+  const Material m = softening_aluminium();
+  const double dx = 100e-6, rho0 = m.elastic.density, e = 2e5;  // J/kg: a particle heated by its flow
+  Particles<2> p;
+  p.add(Vec<2>::Zero(), Vec<2>::Zero(), rho0 * dx * dx, 0.86 * rho0);
+  p.specific_internal_energy = {e};
+  p.deviatoric_stress.assign(1, Mat<2>{{0.0, 1e8}, {1e8, 0.0}});
+  p.stress_zz.assign(1, 0.0);
+  p.velocity_gradient.assign(1, Mat<2>{{0.0, 1e4}, {0.0, 0.0}});
+  p.plastic_strain.assign(1, 1.0);
+  p.plastic_strain_increment.assign(1, 0.01);  // at the undamaged flow stress, far more than 1 - D asks
+  p.plastic_work.assign(1, 0.0);
+  p.damage.assign(1, 0.999);
+  p.fracture_energy.assign(1, 0.0);
+  p.damage_initiation.assign(1, 1.5);
+  p.pressure.assign(1, -3e7);  // the softening particle's tension, before it failed
+  accumulate_damage(p, m, dx);
+  ASSERT_TRUE(p.failed(0));
+  const double held = std::visit([&](const auto& eos) { return eos.zero_pressure_density(e); }, m.eos);
+  EXPECT_GT(held, 0.97 * rho0) << "rho0 (1 - Gamma0 e / C0^2) to first order";
+  EXPECT_EQ(p.density[0], held);
+  EXPECT_EQ(p.pressure[0], 0.0);
+  EXPECT_EQ(p.deviatoric_stress[0].norm(), 0.0);
+}
