@@ -6,6 +6,7 @@ add_library(grit_sph STATIC
   material_update.cpp
   mls_density.cpp
   neighbour_grid.cpp
+  nonlocal_average.cpp
   pair_cache.cpp
   pair_terms.cpp
   target.cpp

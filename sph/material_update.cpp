@@ -160,33 +160,52 @@ void enter_failed_state(Particles<D>& p, std::size_t i, const Material& material
 }  // namespace
 
 template <int D>
-void accumulate_damage(Particles<D>& p, const Material& material, double particle_size) {
+void accumulate_damage(Particles<D>& p, const Material& material, double particle_size, NonlocalAverage<D>* nonlocal) {
   const std::size_t n = p.size();
   const JohnsonCookDamage& law = material.damage;
   const bool softens = law.softens();
+  // The criterion's increment depsp / eps_f of each particle (0 without plastic flow).
+  const auto criterion_of = [&](std::size_t i) {
+    const double deps = p.plastic_strain_increment[i];
+    if (deps == 0.0 || p.damage[i] >= 1.0) return 0.0;
+    const double sigma_eq = von_mises(full_deviator(p, i));
+    const Eigen::Matrix3d L = full_tensor<D>(p.velocity_gradient[i]);
+    return law.damage_increment(deps, stress_triaxiality(p.pressure[i], sigma_eq),
+                                equivalent_strain_rate(0.5 * (L + L.transpose())), temperature_of(p, i, material));
+  };
+  const std::vector<double>* averaged = nullptr;
+  if (nonlocal) {
+    std::vector<double>& local = nonlocal->local(n);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) local[i] = criterion_of(i);
+    averaged = &nonlocal->average(p);
+  }
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
+    if (p.damage[i] >= 1.0) continue;
     const double deps = p.plastic_strain_increment[i];
-    if (deps == 0.0 || p.damage[i] >= 1.0) continue;
-    const Eigen::Matrix3d s = full_deviator(p, i);
-    const double sigma_eq = von_mises(s);
-    const double triaxiality = stress_triaxiality(p.pressure[i], sigma_eq);
-    const Eigen::Matrix3d L = full_tensor<D>(p.velocity_gradient[i]);
-    const double rate = equivalent_strain_rate(0.5 * (L + L.transpose()));
-    const double temperature = temperature_of(p, i, material);
-    const double criterion = law.damage_increment(deps, triaxiality, rate, temperature);
+    // Nonlocal: a particle without flow of its own can still reach the criterion (its neighbourhood
+    // has), and softens once it flows.
+    const double criterion = averaged ? (*averaged)[i] : deps == 0.0 ? 0.0 : criterion_of(i);
+    if (deps == 0.0) {
+      p.damage_initiation[i] += criterion;
+      continue;
+    }
     if (!softens) {
       p.damage[i] = std::min(1.0, p.damage[i] + criterion);
     } else if (p.damage_initiation[i] >= 1.0) {
       // Softening starts the step after the criterion is met; it is driven by the undamaged flow
       // stress, so that the work up to D = 1 is G_f / L per unit volume (damage.hpp).
-      const double undamaged = material.flow.flow_stress(p.plastic_strain[i], rate, temperature);
+      const Eigen::Matrix3d L = full_tensor<D>(p.velocity_gradient[i]);
+      const double rate = equivalent_strain_rate(0.5 * (L + L.transpose()));
+      const double undamaged = material.flow.flow_stress(p.plastic_strain[i], rate, temperature_of(p, i, material));
       p.damage[i] = std::min(1.0, p.damage[i] + law.softening_increment(undamaged, deps, particle_size));
     }
     p.damage_initiation[i] += criterion;  // the criterion's sum under either law, for output
     if (p.damage[i] >= 1.0) {
       // The elastic deviatoric energy the particle held is released with its deviator: booked, so
       // that the ledger still says where the deviatoric work went.
+      const Eigen::Matrix3d s = full_deviator(p, i);
       p.fracture_energy[i] += s.squaredNorm() / (4.0 * material.elastic.shear_modulus() * p.density[i]);
       store_deviator(p, i, Eigen::Matrix3d::Zero());
       enter_failed_state(p, i, material);
@@ -211,7 +230,7 @@ void compute_artificial_stress(Particles<D>& p, double epsilon) {
   template void advance_deviatoric_stress<D>(Particles<D>&, const Elasticity&, double);  \
   template void return_to_yield_surface<D>(Particles<D>&, const Material&);         \
   template void heat_adiabatically<D>(Particles<D>&, const Material&);             \
-  template void accumulate_damage<D>(Particles<D>&, const Material&, double);      \
+  template void accumulate_damage<D>(Particles<D>&, const Material&, double, NonlocalAverage<D>*); \
   template void compute_artificial_stress<D>(Particles<D>&, double);
 GRIT_INSTANTIATE(2)
 GRIT_INSTANTIATE(3)

@@ -3,6 +3,7 @@
 // stress update, plastic return, adiabatic heating, damage and failure, artificial stress.
 // Each reads and writes only the fields of its own effect (see Particles).
 #include "sph/effects.hpp"
+#include "sph/nonlocal_average.hpp"
 #include "sph/particles.hpp"
 
 namespace grit::sph {
@@ -26,11 +27,13 @@ void return_to_yield_surface(Particles<D>& p, const Material& material);
 template <int D>
 void heat_adiabatically(Particles<D>& p, const Material& material);
 
-// Instant law: D += depsp / eps_f. Fracture-energy law: the same sum into damage_initiation, and past 1
-// D += sigma_y depsp L / (2 G_f) with L = particle_size [m]. At D >= 1 the particle has failed and
-// loses its deviatoric stress (sph/constitutive/damage.hpp).
+// Instant law: D += depsp / eps_f. Fracture-energy law: the same sum into damage_initiation (its
+// increments averaged over the material's nonlocal radius by `nonlocal`, which must then be built;
+// nullptr: local), and past 1 D += sigma_y depsp L / (2 G_f) with L = particle_size [m]. At D >= 1
+// the particle has failed: it loses its deviatoric stress and enters the held state (damage.hpp).
 template <int D>
-void accumulate_damage(Particles<D>& p, const Material& material, double particle_size);
+void accumulate_damage(Particles<D>& p, const Material& material, double particle_size,
+                       NonlocalAverage<D>* nonlocal = nullptr);
 
 // R_i of Gray, Monaghan & Swift (2001) from the total in-plane stress.
 template <int D>

@@ -98,8 +98,7 @@ void Target<D>::compute_forces() {
   pair_cache_.begin_step();
   if (neighbours_outdated()) {
     timers_.time("neighbour_search", [&] {
-      const double h = num.smoothing_length();
-      grid_.build(p.position, support_factor * h + num.neighbour_skin_ratio * h);
+      build_neighbour_lists(p.position);
       listed_position_ = p.position;
     });
   }
@@ -120,6 +119,14 @@ void Target<D>::compute_forces() {
       for (std::size_t i = 0; i < n; ++i) p.acceleration[i] += gravity_;
     });
   }
+}
+
+template <int D>
+void Target<D>::build_neighbour_lists(const Array<Vec<D>>& x) {
+  const double h = model_.numerics.smoothing_length();
+  const double skin = model_.numerics.neighbour_skin_ratio * h;
+  grid_.build(x, support_factor * h + skin);
+  if (nonlocal_damage()) nonlocal_.build(x, model_.material.damage.nonlocal_radius, skin);
 }
 
 template <int D>
@@ -184,7 +191,10 @@ void Target<D>::advance(double dt) {
     timers_.time("deviatoric_stress", [&] { advance_deviatoric_stress(p, model_.material.elastic, dt); });
   if (fx.plasticity) timers_.time("plasticity", [&] { return_to_yield_surface(p, model_.material); });
   if (fx.thermal_softening) timers_.time("adiabatic_heating", [&] { heat_adiabatically(p, model_.material); });
-  if (fx.damage) timers_.time("damage", [&] { accumulate_damage(p, model_.material, model_.numerics.particle_spacing); });
+  if (fx.damage)
+    timers_.time("damage", [&] {
+      accumulate_damage(p, model_.material, model_.numerics.particle_spacing, nonlocal_damage() ? &nonlocal_ : nullptr);
+    });
   time_ += dt;
   ++steps_;
 }
@@ -233,10 +243,7 @@ void Target<D>::restore_state(ByteReader& in) {
   steps_ = in.value<long>();
   clamp_impulse_ = in.value<Vec<D>>();
   gravity_work_ = in.value<double>();
-  if (!listed_position_.empty()) {
-    const double h = model_.numerics.smoothing_length();
-    grid_.build(listed_position_, support_factor * h + model_.numerics.neighbour_skin_ratio * h);
-  }
+  if (!listed_position_.empty()) build_neighbour_lists(listed_position_);
 }
 
 template <int D>

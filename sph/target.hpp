@@ -18,6 +18,7 @@
 #include "sph/effects.hpp"
 #include "sph/energy_ledger.hpp"
 #include "sph/neighbour_grid.hpp"
+#include "sph/nonlocal_average.hpp"
 #include "sph/pair_terms.hpp"
 #include "sph/particles.hpp"
 #include "sph/time_step.hpp"
@@ -50,7 +51,8 @@ class Target {
   std::size_t kgc_fallbacks() const { return kgc_fallbacks_; }
   long neighbour_builds() const { return timers_.calls("neighbour_search"); }
   std::size_t bytes() const {
-    return particles_.bytes() + grid_.bytes() + listed_position_.capacity() * sizeof(Vec<D>) + pair_cache_.bytes();
+    return particles_.bytes() + grid_.bytes() + listed_position_.capacity() * sizeof(Vec<D>) + pair_cache_.bytes() +
+           nonlocal_.bytes();
   }
 
   // The whole evolving state, for checkpoints: restoring it into a Target built from the same
@@ -79,10 +81,14 @@ class Target {
     return model_.effects.artificial_viscosity && model_.numerics.viscosity_switch != ViscositySwitch::none;
   }
   PairCache<D>* pair_cache() { return model_.numerics.pair_cache ? &pair_cache_ : nullptr; }
+  bool nonlocal_damage() const { return model_.effects.damage && model_.material.damage.nonlocal_radius > 0.0; }
+  // Builds the neighbour lists (and the nonlocal damage's) for positions x.
+  void build_neighbour_lists(const Array<Vec<D>>& x);
 
   TargetModel model_;
   Particles<D> particles_;
   NeighbourGrid<D> grid_;
+  NonlocalAverage<D> nonlocal_;  // the damage criterion's average (only with a nonlocal radius)
   PairSettings pair_;
   PairCache<D> pair_cache_;
   Timers timers_;

@@ -126,6 +126,10 @@ ResolvedMaterial resolve_material(const MaterialSources& s, const sph::Effects& 
       return mie_grueneisen;
     }
     if (relative == "bulk_modulus") return !mie_grueneisen;
+    if (relative == "damage.nonlocal_radius") {
+      condition = "by effect 'damage' with evolution = \"fracture_energy\"";
+      return effects.damage && fracture_energy_law;
+    }
     if (relative == "damage.fracture_energy") {
       condition = "by effect 'damage' with evolution = \"fracture_energy\" (or set evolution = \"instant\")";
       return effects.damage && fracture_energy_law;
@@ -202,6 +206,7 @@ ResolvedMaterial resolve_material(const MaterialSources& s, const sph::Effects& 
   m.flow.thermal_softening = effects.thermal_softening;
   m.damage.evolution = fracture_energy_law ? sph::DamageEvolution::fracture_energy : sph::DamageEvolution::instant;
   m.damage.fracture_energy = real("damage.fracture_energy", 0.0);
+  m.damage.nonlocal_radius = real("damage.nonlocal_radius", 0.0);
   m.damage.D1 = real("damage.D1", 0.0);
   m.damage.D2 = real("damage.D2", 0.0);
   m.damage.D3 = real("damage.D3", 0.0);

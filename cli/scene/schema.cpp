@@ -408,6 +408,14 @@ std::vector<KeySpec> build_schema() {
           .gt(0)
           .with({"damage"})
           .doc("G_f, the energy a crack takes per unit area (plane-strain toughness K_Ic^2 (1 - nu^2) / E)."));
+  add(Key("material.damage.nonlocal_radius", T::real)
+          .unit("m")
+          .def("0.0")
+          .ge(0)
+          .with({"damage"})
+          .doc("R: with evolution = \"fracture_energy\", the criterion's increments are averaged over this radius "
+               "(bell weight, Bazant & Jirasek) so that cracks start where the material's neighbourhood, not one "
+               "particle, has met it; converges for dx of R/3 or less. 0: the local criterion."));
   add(Key("material.damage.reference_strain_rate", T::real)
           .unit("1/s")
           .def("1.0")

@@ -24,6 +24,11 @@ void JohnsonCookDamage::validate() const {
   if (softens() && !(fracture_energy > 0.0 && std::isfinite(fracture_energy)))
     detail::throw_bad_parameter(model, "fracture_energy", fracture_energy,
                                 "a finite value > 0 (J/m^2) with evolution = fracture_energy");
+  if (!(nonlocal_radius >= 0.0 && std::isfinite(nonlocal_radius)))
+    detail::throw_bad_parameter(model, "nonlocal_radius", nonlocal_radius, "a finite value >= 0 (m; 0: local)");
+  if (nonlocal_radius > 0.0 && !softens())
+    detail::throw_bad_parameter(model, "nonlocal_radius", nonlocal_radius,
+                                "0 with evolution = instant (the nonlocal criterion belongs to the fracture_energy law)");
   // -infinity switches the cutoff off; NaN is rejected.
   if (std::isnan(triaxiality_cutoff) || triaxiality_cutoff == std::numeric_limits<double>::infinity())
     detail::throw_bad_parameter(model, "triaxiality_cutoff", triaxiality_cutoff, "a finite value or -infinity");

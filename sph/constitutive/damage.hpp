@@ -23,6 +23,12 @@
 //    whatever the flow stress did meanwhile: the energy a crack takes is the material's, not the
 //    particle size's. For a constant flow stress it is linear softening over the opening 2 G_f / sigma_y.
 // The particle has failed at D >= 1 in either law.
+//
+// The crack band fixes the energy per unit crack area; where cracks start and how many branch is
+// decided by the criterion, which at one particle sees the strain concentration sharpen as the
+// particles shrink (a corner's field is singular). With nonlocal_radius R > 0 the criterion's
+// increments are averaged over R (Pijaudier-Cabot & Bazant 1987) before they are summed: initiation
+// is read over a length of the material, softening stays in the band of one particle.
 
 #include <algorithm>
 #include <cmath>
@@ -42,6 +48,10 @@ enum class DamageEvolution { instant, fracture_energy };
 struct JohnsonCookDamage {
   DamageEvolution evolution = DamageEvolution::instant;
   double fracture_energy = 0.0;  // G_f [J/m^2] (fracture_energy evolution): energy per unit crack area
+  // R [m] (fracture_energy evolution): the criterion's increments are averaged over this radius
+  // before they are summed (sph/nonlocal_average.hpp), so that where a crack starts is decided over
+  // a length of the material, not at one particle; 0: the local criterion.
+  double nonlocal_radius = 0.0;
   double D1 = 0.0, D2 = 0.0, D3 = 0.0, D4 = 0.0, D5 = 0.0;  // [-]
   double reference_strain_rate = 1.0;                        // epsdot0 [1/s]
   double room_temperature = 293.0;                           // Tr [K]

@@ -36,6 +36,7 @@ void expect_same_material(const sph::Material& a, const sph::Material& b) {
   EXPECT_EQ(a.flow.cowper_symonds_q, b.flow.cowper_symonds_q);
   EXPECT_EQ(a.damage.evolution, b.damage.evolution);
   EXPECT_EQ(a.damage.fracture_energy, b.damage.fracture_energy);
+  EXPECT_EQ(a.damage.nonlocal_radius, b.damage.nonlocal_radius);
   EXPECT_EQ(a.damage.D1, b.damage.D1);
   EXPECT_EQ(a.damage.D2, b.damage.D2);
   EXPECT_EQ(a.damage.D3, b.damage.D3);
