@@ -122,6 +122,18 @@ TEST(SceneMaterials, BadValueInAMaterialNamesTheMaterialKey) {
                   "unknown key 'target.material.flow.Q'");
 }
 
+TEST(SceneMaterials, NonlocalRadiusBelongsToTheFractureEnergyLaw) {
+  const std::string fx = "effects=[\"elasticity\", \"plasticity\", \"damage\"]";
+  EXPECT_EQ(load(kMinimal, {fx}).target.model.material.damage.nonlocal_radius, 0.0) << "local by default";
+  const Scene s = load(kMinimal, {fx, "target.material={ base = \"al6061_t6\", damage = { nonlocal_radius = 150e-6 } }"});
+  EXPECT_EQ(s.target.model.material.damage.nonlocal_radius, 150e-6);
+  EXPECT_CONTAINS(scene_error(kMinimal, {fx, "target.material={ base = \"al6061_t6\", damage = { nonlocal_radius = "
+                                             "150e-6, evolution = \"instant\" } }"}),
+                  "nonlocal_radius");
+  EXPECT_CONTAINS(scene_error(kMinimal, {fx, "target.material.damage.nonlocal_radius=-1.0"}),
+                  "key 'target.material.damage.nonlocal_radius' = -1 is out of range");
+}
+
 TEST(SceneMaterials, InitialTemperatureDefaultsToRoomTemperature) {
   EXPECT_EQ(load(kMinimal).target.model.material.initial_temperature, 293.0);
   const Scene s = load(kMinimal, {"target.initial_temperature=400.0"});
