@@ -112,6 +112,35 @@ void remove_frame_files(const fs::path& frames, std::size_t first) {
   for (const fs::path& path : doomed) fs::remove(path, error);
 }
 
+// Writes DIR/frames/polyvertex.h5 (replaced atomically) with the vertex list 0 .. n-1 for every
+// particle count n the frames have, unless `written` already holds exactly those counts.
+void write_polyvertex(const fs::path& directory, const std::vector<XdmfFrame>& frames, std::vector<std::size_t>& written) {
+  std::vector<std::size_t> counts;
+  for (const XdmfFrame& f : frames) counts.push_back(f.particle_count);
+  std::sort(counts.begin(), counts.end());
+  counts.erase(std::unique(counts.begin(), counts.end()), counts.end());
+  if (counts == written || counts.empty()) return;
+  const fs::path path = directory / polyvertex_file, tmp = temporary_path(path);
+  Handle file = create_file(tmp);
+  std::vector<std::int64_t> index;
+  for (const std::size_t n : counts) {
+    index.resize(n);
+    for (std::size_t i = 0; i < n; ++i) index[i] = static_cast<std::int64_t>(i);
+    const hsize_t dims[1] = {n};
+    Handle space(H5Screate_simple(1, dims, nullptr), H5Sclose);
+    const std::string name = polyvertex_dataset(n);
+    Handle dataset(check(H5Dcreate2(file.get(), name.c_str(), H5T_STD_I64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT,
+                                    H5P_DEFAULT),
+                         tmp, "cannot create " + name),
+                   H5Dclose);
+    if (n > 0 && H5Dwrite(dataset.get(), H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, index.data()) < 0)
+      h5::fail(tmp, "cannot write " + name);
+  }
+  close_file(file, tmp);
+  rename_file(tmp, path);
+  written = std::move(counts);
+}
+
 struct PendingRow {
   std::string name;
   std::vector<double> values;
@@ -153,6 +182,7 @@ struct Recorder::State {
   ResultStore store;
 
   std::vector<XdmfFrame> frames;  // committed
+  std::vector<std::size_t> polyvertex_counts;  // particle counts frames/polyvertex.h5 holds
   SeriesMap series;               // committed samples
   std::size_t samples = 0;
 
@@ -277,7 +307,7 @@ Recorder Recorder::resume(const fs::path& directory, int dimension, ResumePoint 
   s->store.commit(s->frames, s->series);
   std::error_code error;
   if (s->frames.empty()) fs::remove(s->xdmf, error);
-  else write_xdmf(s->xdmf, dimension, s->frames);
+  else write_polyvertex(directory, s->frames, s->polyvertex_counts), write_xdmf(s->xdmf, dimension, s->frames);
   remove_frame_files(directory / "frames", s->frames.size());
   return Recorder(std::move(s));
 }
@@ -369,6 +399,7 @@ void Recorder::end_frame() {
             [](const XdmfField& a, const XdmfField& b) { return a.name < b.name; });
   s.frames.push_back(std::move(s.current));
   s.store.commit(s.frames, s.series);
+  write_polyvertex(s.directory, s.frames, s.polyvertex_counts);  // before the sidecar that names it
   write_xdmf(s.xdmf, s.dimension, s.frames);
 }
 

@@ -44,6 +44,8 @@ void append_data_item(std::string& out, const XdmfFrame& frame, const XdmfField&
 
 }  // namespace
 
+std::string polyvertex_dataset(std::size_t particle_count) { return "/vertices_" + std::to_string(particle_count); }
+
 const char* xdmf_attribute_type(std::size_t components) {
   switch (components) {
     case 1: return "Scalar";
@@ -65,7 +67,11 @@ std::string xdmf_document(int dimension, const std::vector<XdmfFrame>& frames) {
     append_xml(out, frame.name);
     out += "\" GridType=\"Uniform\">\n";
     out += "        <Time Value=\"" + number(frame.time) + "\"/>\n";
-    out += "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" + n + "\" NodesPerElement=\"1\"/>\n";
+    out += "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" + n + "\" NodesPerElement=\"1\">\n";
+    out += "          <DataItem Dimensions=\"" + n + "\" NumberType=\"Int\" Precision=\"8\" Format=\"HDF\">";
+    append_xml(out, std::string(polyvertex_file) + ":" + polyvertex_dataset(frame.particle_count));
+    out += "</DataItem>\n";
+    out += "        </Topology>\n";
     for (const XdmfField& field : frame.fields) {
       if (field.name != "position") continue;
       out += dimension == 2 ? "        <Geometry GeometryType=\"XY\">\n" : "        <Geometry GeometryType=\"XYZ\">\n";

@@ -1,6 +1,10 @@
 #pragma once
 // The XDMF sidecar that lets ParaView read result.h5: a temporal collection with one Polyvertex
 // grid per frame whose geometry and attributes point at the frame's HDF5 datasets.
+// The Polyvertex topology lists its vertices explicitly (0 .. N-1, in polyvertex_file): the Xdmf2
+// reader makes one vertex cell per particle without them, ParaView's default Xdmf3 readers make no
+// cell at all, and nothing is drawn. The list lives beside the frames, not in them, so that a frame
+// holds the particles' fields only.
 #include <cstddef>
 #include <filesystem>
 #include <string>
@@ -20,6 +24,10 @@ struct XdmfFrame {
   std::size_t particle_count = 0;
   std::vector<XdmfField> fields;  // must contain "position" with `dimension` components
 };
+
+// The connectivity file, relative to the XDMF file, and its dataset for frames of n particles.
+inline constexpr const char* polyvertex_file = "frames/polyvertex.h5";
+std::string polyvertex_dataset(std::size_t particle_count);
 
 // XDMF attribute type for a field of `components` values per particle: Scalar (1), Vector (3),
 // Tensor (9, row-major), otherwise Matrix (2D vectors and 2x2 tensors: XDMF's Vector and Tensor

@@ -1,5 +1,6 @@
 // Frames and metadata in result.h5: what is written reads back bit-equal, with units and
 // attributes, through the plain HDF5 C API.
+#include <algorithm>
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
@@ -161,7 +162,9 @@ TEST(RecorderFrames, RejectsWrongSizesNamesAndMissingPosition) {
   std::vector<std::string> frame_files;
   for (const auto& entry : std::filesystem::directory_iterator(dir / "frames"))
     frame_files.push_back(entry.path().filename().string());
-  EXPECT_EQ(frame_files, (std::vector<std::string>{"000000.h5"}));  // no temporary left behind
+  std::sort(frame_files.begin(), frame_files.end());
+  // No temporary left behind; polyvertex.h5 is the sidecar's vertex list (cli/output/xdmf.hpp).
+  EXPECT_EQ(frame_files, (std::vector<std::string>{"000000.h5", "polyvertex.h5"}));
 }
 
 TEST(RecorderFrames, RejectsTimeGoingBackwardsAndBadOptions) {

@@ -40,7 +40,7 @@ void check_after_each_frame(int dimension) {
     const auto report = testing::check_xdmf(recorder.xdmf_path(), dimension);
     ASSERT_TRUE(report.problems.empty()) << report.problems.front();
     EXPECT_EQ(report.grids, f + 1);
-    EXPECT_EQ(report.data_items, 4 * (f + 1));  // geometry + 3 attributes per frame
+    EXPECT_EQ(report.data_items, 5 * (f + 1));  // vertex list, geometry and 3 attributes per frame
     EXPECT_EQ(report.times.back(), 0.25 * static_cast<double>(f));
     EXPECT_FALSE(std::filesystem::exists(recorder.xdmf_path().string() + ".tmp"));
   }

@@ -53,11 +53,13 @@ XdmfReport check_xdmf(const std::filesystem::path& xdmf, int dimension) {
     return report;
   }
   std::map<std::string, std::unique_ptr<H5Reader>> files;
-  auto check_item = [&](const XmlElement& item, unsigned long long particles, const std::string& where) {
+  // Returns the referenced dataset's values when `values` is set and the reference is sound.
+  auto check_item = [&](const XmlElement& item, unsigned long long particles, const std::string& where,
+                        const std::string& number_type = "Float", std::vector<double>* values = nullptr) {
     ++report.data_items;
     if (item.attribute("Format") != "HDF") return problem(where + ": DataItem Format is not HDF");
-    if (item.attribute("NumberType") != "Float" || item.attribute("Precision") != "8")
-      problem(where + ": DataItem is not Float Precision 8");
+    if (item.attribute("NumberType") != number_type || item.attribute("Precision") != "8")
+      problem(where + ": DataItem is not " + number_type + " Precision 8");
     const std::string reference = trim(item.text);
     const auto colon = reference.find(':');
     if (colon == std::string::npos) return problem(where + ": reference \"" + reference + "\" has no file:path");
@@ -75,6 +77,14 @@ XdmfReport check_xdmf(const std::filesystem::path& xdmf, int dimension) {
       problem(where + ": " + reference + " declared Dimensions \"" + item.attribute("Dimensions") +
               "\" differ from the dataset's shape");
     if (declared.empty() || declared[0] != particles) problem(where + ": first dimension is not NumberOfElements");
+    if (values) *values = reader->doubles(path);
+  };
+  auto check_vertices = [&](const XmlElement& item, unsigned long long particles, const std::string& where) {
+    std::vector<double> index;
+    check_item(item, particles, where, "Int", &index);
+    if (parse_dimensions(item.attribute("Dimensions")).size() != 1) problem(where + ": the vertex list is not 1-D");
+    for (std::size_t i = 0; i < index.size(); ++i)
+      if (index[i] != static_cast<double>(i)) return problem(where + ": vertex " + std::to_string(i) + " is not particle " + std::to_string(i));
   };
   for (const XmlElement* grid : collection->all("Grid")) {
     const std::string where = "grid " + grid->attribute("Name");
@@ -88,6 +98,12 @@ XdmfReport check_xdmf(const std::filesystem::path& xdmf, int dimension) {
       continue;
     }
     const unsigned long long particles = std::stoull(topology->attribute("NumberOfElements"));
+    // ParaView's default (Xdmf3) readers make no cells from a Polyvertex without its vertex list.
+    if (const XmlElement* vertices = topology->child("DataItem"); !vertices) {
+      problem(where + ": the Polyvertex topology lists no vertices (Xdmf3 readers draw nothing)");
+    } else {
+      check_vertices(*vertices, particles, where + " topology");
+    }
     const XmlElement* geometry = grid->child("Geometry");
     const std::string expected_geometry = dimension == 2 ? "XY" : "XYZ";
     if (!geometry || geometry->attribute("GeometryType") != expected_geometry || !geometry->child("DataItem")) {
