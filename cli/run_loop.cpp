@@ -93,6 +93,33 @@ void Progress::finish() {
   if (terminal_ && !quiet_) std::fprintf(stderr, "\n");
 }
 
+// Impactor k's surface at its pose, with the rigid motion's velocity v + omega x r at each vertex.
+template <int D>
+void write_surface(output::Recorder& rec, const coupling::World<D>& world, std::size_t k) {
+  const rigid::Shape& shape = world.impactor(k).shape;
+  const rigid::Pose pose = world.pose(k);
+  const Eigen::Vector3d v = world.linear_velocity(k), omega = world.angular_velocity(k);
+  std::vector<double> vertices, velocity;
+  std::vector<std::int64_t> cells;
+  auto add = [&](const Eigen::Vector3d& body_frame) {
+    const Eigen::Vector3d r = pose.orientation * body_frame;
+    const Eigen::Vector3d x = pose.position + r, u = v + omega.cross(r);
+    for (int d = 0; d < D; ++d) vertices.push_back(x[d]), velocity.push_back(u[d]);
+  };
+  if constexpr (D == 2) {
+    for (const Eigen::Vector2d& p : shape.polygon_vertices()) {
+      cells.push_back(static_cast<std::int64_t>(cells.size()));
+      add(Eigen::Vector3d(p.x(), p.y(), 0.0));
+    }
+  } else {
+    for (const Eigen::Vector3d& p : shape.mesh_vertices()) add(p);
+    for (const auto& t : shape.mesh_triangles())
+      for (const auto i : t) cells.push_back(static_cast<std::int64_t>(i));
+  }
+  rec.write_surface(k, world.impactor(k).name, vertices, cells, velocity,
+                    std::span<const double>(omega.data(), 3));
+}
+
 template <int D>
 void write_frame(output::Recorder& rec, const coupling::World<D>& world, const scene::Scene& sc, const Timeline& at,
                  std::vector<double>& scratch) {
@@ -105,6 +132,7 @@ void write_frame(output::Recorder& rec, const coupling::World<D>& world, const s
     const std::size_t components = flatten(field, scratch);
     rec.write_field(name, scratch, components, unit);
   });
+  for (std::size_t k = 0; k < world.impactor_count(); ++k) write_surface(rec, world, k);
   rec.end_frame();
 }
 

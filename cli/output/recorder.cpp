@@ -7,6 +7,7 @@
 #include <limits>
 #include <stdexcept>
 #include <system_error>
+#include <type_traits>
 #include <utility>
 
 #include "cli/output/atomic_file.hpp"
@@ -291,12 +292,25 @@ Recorder Recorder::resume(const fs::path& directory, int dimension, ResumePoint 
     const fs::path path = directory / frame_file_name(i);
     Handle file = open_file(path);
     XdmfFrame frame{frame_name(i), frame_file_name(i), h5::read_double_attribute(file.get(), "time", path),
-                    static_cast<std::size_t>(h5::read_int_attribute(file.get(), "particle_count", path)), {}};
+                    static_cast<std::size_t>(h5::read_int_attribute(file.get(), "particle_count", path)), {}, {}};
     if (frame.time > resume_time || (!at.keep_frame && frame.time == resume_time)) break;
     for (const std::string& field : link_names(file.get(), path)) {
+      if (field == "impactors") continue;  // the surfaces, read below
       Handle dataset(check(H5Dopen2(file.get(), field.c_str(), H5P_DEFAULT), path, "cannot open " + field), H5Dclose);
       const auto dims = extent(dataset.get());
       frame.fields.push_back({field, dims.size() == 2 ? dims[1] : 1});
+    }
+    if (H5Lexists(file.get(), "impactors", H5P_DEFAULT) > 0) {
+      Handle bodies(check(H5Gopen2(file.get(), "impactors", H5P_DEFAULT), path, "cannot open impactors"), H5Gclose);
+      for (const std::string& index : link_names(bodies.get(), path)) {
+        const std::string group = "impactors/" + index;
+        Handle g(check(H5Gopen2(file.get(), group.c_str(), H5P_DEFAULT), path, "cannot open " + group), H5Gclose);
+        Handle v(check(H5Dopen2(g.get(), "vertices", H5P_DEFAULT), path, "cannot open " + group + "/vertices"), H5Dclose);
+        Handle c(check(H5Dopen2(g.get(), "cells", H5P_DEFAULT), path, "cannot open " + group + "/cells"), H5Dclose);
+        frame.surfaces.push_back({static_cast<std::size_t>(std::stoul(index)),
+                                  h5::read_string_attribute(g.get(), "name", path), group, extent(v.get())[0],
+                                  extent(c.get())[0]});
+      }
     }
     s->frames.push_back(std::move(frame));
   }
@@ -331,7 +345,7 @@ void Recorder::begin_frame(double time, std::int64_t step, std::size_t particle_
                                 (s.frames.empty() ? "" : seconds(s.frames.back().time)));
   h5::QuietErrors quiet;
   const std::size_t index = s.frames.size();
-  s.current = XdmfFrame{frame_name(index), frame_file_name(index), time, particle_count, {}};
+  s.current = XdmfFrame{frame_name(index), frame_file_name(index), time, particle_count, {}, {}};
   s.frame_path = s.directory / s.current.file;
   s.frame_tmp = temporary_path(s.frame_path);
   s.frame_file = create_file(s.frame_tmp);
@@ -375,6 +389,70 @@ void Recorder::write_field(std::string_view name, std::span<const double> values
     h5::fail(s.frame_tmp, "cannot write " + dataset_name);
   h5::write_attribute(dataset.get(), "unit", unit, s.frame_tmp);
   s.current.fields.push_back({dataset_name, components});
+}
+
+namespace {
+
+template <class T>
+void write_array(hid_t location, const std::string& name, std::span<const T> values, std::size_t rows, std::size_t columns,
+                 const fs::path& file) {
+  const hsize_t dims[2] = {rows, columns};
+  Handle space(H5Screate_simple(2, dims, nullptr), H5Sclose);
+  const hid_t file_type = std::is_same_v<T, double> ? H5T_IEEE_F64LE : H5T_STD_I64LE;
+  const hid_t memory_type = std::is_same_v<T, double> ? H5T_NATIVE_DOUBLE : H5T_NATIVE_INT64;
+  Handle dataset(check(H5Dcreate2(location, name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                       file, "cannot create " + name),
+                 H5Dclose);
+  if (!values.empty() && H5Dwrite(dataset.get(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
+    h5::fail(file, "cannot write " + name);
+}
+
+std::string surface_group(std::size_t index) {
+  std::string digits = std::to_string(index);
+  if (digits.size() < 2) digits.insert(0, 2 - digits.size(), '0');
+  return "impactors/" + digits;
+}
+
+}  // namespace
+
+void Recorder::write_surface(std::size_t index, std::string_view name, std::span<const double> vertices,
+                             std::span<const std::int64_t> cells, std::span<const double> velocity,
+                             std::span<const double> angular_velocity) {
+  State& s = *state_;
+  s.require_open();
+  const std::string group = surface_group(index);
+  const std::string where = s.frame_path.string() + ": " + group;
+  if (!s.in_frame) throw std::logic_error(s.h5.string() + ": write_surface(" + group + ") outside a frame");
+  const std::size_t d = static_cast<std::size_t>(s.dimension);
+  const std::size_t m = vertices.size() / d;
+  const std::size_t per_cell = s.dimension == 2 ? m : 3;
+  if (m == 0 || vertices.size() != m * d || velocity.size() != m * d || angular_velocity.size() != 3 ||
+      cells.empty() || cells.size() % per_cell != 0)
+    throw std::invalid_argument(where + ": " + std::to_string(vertices.size()) + " vertex values, " +
+                                std::to_string(cells.size()) + " cell indices, " + std::to_string(velocity.size()) +
+                                " velocity values: accepted M x D vertices and velocities, 3 angular velocities, and " +
+                                (s.dimension == 2 ? "one polygon of M indices" : "triangles of 3 indices"));
+  for (const std::int64_t c : cells)
+    if (c < 0 || static_cast<std::size_t>(c) >= m)
+      throw std::invalid_argument(where + ": cell index " + std::to_string(c) + " outside 0.." + std::to_string(m - 1));
+  for (const XdmfSurface& other : s.current.surfaces)
+    if (other.index == index) throw std::invalid_argument(where + " written twice");
+  h5::QuietErrors quiet;
+  if (s.current.surfaces.empty())
+    Handle(check(H5Gcreate2(s.frame_file.get(), "impactors", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), s.frame_tmp,
+                 "cannot create group impactors"),
+           H5Gclose);
+  Handle g(check(H5Gcreate2(s.frame_file.get(), group.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), s.frame_tmp,
+                 "cannot create group " + group),
+           H5Gclose);
+  h5::write_attribute(g.get(), "name", name, s.frame_tmp);
+  write_array<double>(g.get(), "vertices", vertices, m, d, s.frame_tmp);
+  write_array<std::int64_t>(g.get(), "cells", cells, cells.size() / per_cell, per_cell, s.frame_tmp);
+  write_array<double>(g.get(), "velocity", velocity, m, d, s.frame_tmp);
+  std::vector<double> omega(3 * m);
+  for (std::size_t i = 0; i < m; ++i) std::copy(angular_velocity.begin(), angular_velocity.end(), omega.begin() + 3 * i);
+  write_array<double>(g.get(), "angular_velocity", std::span<const double>(omega), m, 3, s.frame_tmp);
+  s.current.surfaces.push_back({index, std::string(name), group, m, cells.size() / per_cell});
 }
 
 void Recorder::end_frame() {

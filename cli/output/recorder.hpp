@@ -76,6 +76,14 @@ class Recorder {
   // components = D, tensors D*D in row-major order (pack.hpp). name: letters, digits and _.
   void write_field(std::string_view name, std::span<const double> values, std::size_t components,
                    std::string_view unit);
+  // A rigid body's surface at the frame's instant, in the frame's /impactors/KK group (KK the
+  // body's index, two digits or more) and in result.xdmf as a grid of its own: vertices in the world
+  // (vertex_count * D doubles, m); cells: in 2D the outline, one polygon of vertex_count indices
+  // in order; in 3D triangles, 3 indices each; the rigid motion's velocity at each vertex (m/s,
+  // vertex_count * D) and the body's angular velocity (3 values, rad/s).
+  void write_surface(std::size_t index, std::string_view name, std::span<const double> vertices,
+                     std::span<const std::int64_t> cells, std::span<const double> velocity,
+                     std::span<const double> angular_velocity);
   // Requires a "position" field of D components. Commits the frame, then rewrites result.xdmf.
   void end_frame();
 

@@ -1,5 +1,6 @@
 #include "cli/output/xdmf.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <string_view>
 
@@ -55,6 +56,71 @@ const char* xdmf_attribute_type(std::size_t components) {
   }
 }
 
+namespace {
+
+void append_reference(std::string& out, const XdmfFrame& frame, const XdmfSurface& surface, const char* dataset,
+                      const std::string& dimensions, const char* number_type) {
+  out += "          <DataItem Dimensions=\"" + dimensions + "\" NumberType=\"" + number_type +
+         "\" Precision=\"8\" Format=\"HDF\">";
+  append_xml(out, frame.file + ":/" + surface.group + "/" + dataset);
+  out += "</DataItem>\n";
+}
+
+// One temporal collection per body: its surface (a polygon in 2D, triangles in 3D) at each frame
+// that holds it, with the rigid motion's velocity and the angular velocity at the vertices.
+void append_surfaces(std::string& out, int dimension, const std::vector<XdmfFrame>& frames) {
+  std::vector<std::size_t> bodies;
+  for (const XdmfFrame& frame : frames)
+    for (const XdmfSurface& s : frame.surfaces)
+      if (std::find(bodies.begin(), bodies.end(), s.index) == bodies.end()) bodies.push_back(s.index);
+  std::sort(bodies.begin(), bodies.end());
+  const std::string d = std::to_string(dimension);
+  for (const std::size_t body : bodies) {
+    bool opened = false;
+    for (const XdmfFrame& frame : frames) {
+      for (const XdmfSurface& s : frame.surfaces) {
+        if (s.index != body) continue;
+        if (!opened) {
+          // impactor_K: a name ParaView's block selectors take (no spaces); the body's own name beside it.
+          out += "    <Grid Name=\"impactor_" + std::to_string(body) + "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+          out += "      <Information Name=\"name\" Value=\"";
+          append_xml(out, s.name);
+          out += "\"/>\n";
+          opened = true;
+        }
+        const std::string m = std::to_string(s.vertex_count), c = std::to_string(s.cell_count);
+        out += "      <Grid Name=\"";
+        append_xml(out, frame.name);
+        out += "\" GridType=\"Uniform\">\n";
+        out += "        <Time Value=\"" + number(frame.time) + "\"/>\n";
+        if (dimension == 2) {
+          out += "        <Topology TopologyType=\"Polygon\" NumberOfElements=\"" + c + "\" NodesPerElement=\"" + m + "\">\n";
+          append_reference(out, frame, s, "cells", c + " " + m, "Int");
+        } else {
+          out += "        <Topology TopologyType=\"Triangle\" NumberOfElements=\"" + c + "\" NodesPerElement=\"3\">\n";
+          append_reference(out, frame, s, "cells", c + " 3", "Int");
+        }
+        out += "        </Topology>\n";
+        out += dimension == 2 ? "        <Geometry GeometryType=\"XY\">\n" : "        <Geometry GeometryType=\"XYZ\">\n";
+        append_reference(out, frame, s, "vertices", m + " " + d, "Float");
+        out += "        </Geometry>\n";
+        out += "        <Attribute Name=\"velocity\" AttributeType=\"";
+        out += xdmf_attribute_type(static_cast<std::size_t>(dimension));
+        out += "\" Center=\"Node\">\n";
+        append_reference(out, frame, s, "velocity", m + " " + d, "Float");
+        out += "        </Attribute>\n";
+        out += "        <Attribute Name=\"angular_velocity\" AttributeType=\"Vector\" Center=\"Node\">\n";
+        append_reference(out, frame, s, "angular_velocity", m + " 3", "Float");
+        out += "        </Attribute>\n";
+        out += "      </Grid>\n";
+      }
+    }
+    out += "    </Grid>\n";
+  }
+}
+
+}  // namespace
+
 std::string xdmf_document(int dimension, const std::vector<XdmfFrame>& frames) {
   std::string out;
   out += "<?xml version=\"1.0\" encoding=\"utf-8\"?>\n";
@@ -91,6 +157,7 @@ std::string xdmf_document(int dimension, const std::vector<XdmfFrame>& frames) {
     out += "      </Grid>\n";
   }
   out += "    </Grid>\n";
+  append_surfaces(out, dimension, frames);
   out += "  </Domain>\n";
   out += "</Xdmf>\n";
   return out;

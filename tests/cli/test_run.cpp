@@ -58,11 +58,16 @@ TEST(GritRun, SmallImpactWritesEveryOutput) {
   EXPECT_EQ(member(summary, "particles"), "600");
   EXPECT_NE(member(summary, "rebound_velocity"), "");
   EXPECT_NE(member(summary, "plastic_work"), "0");
-  // The XDMF sidecar references the frames written: 0, 0.5, ..., 3 us.
+  // The XDMF sidecar references the frames written, 0, 0.5, ..., 3 us, for the target and the impactor.
   const std::string xdmf = read(o.out / "result.xdmf");
-  std::size_t grids = 0;
+  std::size_t grids = 0, surfaces = 0;
   for (auto at = xdmf.find("<Time "); at != std::string::npos; at = xdmf.find("<Time ", at + 1)) ++grids;
-  EXPECT_EQ(grids, 7u);
+  for (auto at = xdmf.find("/impactors/00/vertices"); at != std::string::npos;
+       at = xdmf.find("/impactors/00/vertices", at + 1))
+    ++surfaces;
+  EXPECT_EQ(grids, 14u);
+  EXPECT_EQ(surfaces, 7u);
+  EXPECT_NE(xdmf.find("<Grid Name=\"impactor_0\""), std::string::npos);
   fs::remove_all(o.out);
 }
 

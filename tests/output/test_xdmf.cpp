@@ -7,6 +7,7 @@
 
 #include "cli/output/recorder.hpp"
 #include "cli/output/xdmf.hpp"
+#include "tests/output/h5_read.hpp"
 #include "tests/output/synthetic.hpp"
 #include "tests/output/temp_dir.hpp"
 #include "tests/output/xdmf_check.hpp"
@@ -51,6 +52,48 @@ void check_after_each_frame(int dimension) {
 
 TEST(Xdmf, ReferencesOnlyExistingDatasetsAfterEachFrame2D) { check_after_each_frame(2); }
 TEST(Xdmf, ReferencesOnlyExistingDatasetsAfterEachFrame3D) { check_after_each_frame(3); }
+
+// The impactors' surfaces: a grid per body in the sidecar whose references exist with the declared
+// shapes, kept by a resume (the sidecar byte-identical), and bad surfaces refused.
+TEST(Xdmf, ImpactorSurfacesAreGridsOfTheirOwnAndSurviveAResume) {
+  TempDir dir;
+  const std::vector<double> x = {0, 0, 1, 0, 1, 1, 0, 1}, v = {1, 0, 1, 0, 1, 0, 1, 0}, omega = {0, 0, 2};
+  const std::vector<std::int64_t> square = {0, 1, 2, 3};
+  std::string before;
+  {
+    auto recorder = Recorder::create(dir.path(), 2);
+    for (int f = 0; f < 2; ++f) {
+      recorder.begin_frame(f, f, 3);
+      recorder.write_field("position", synthetic_values(f, 0, 6), 2, "m");
+      recorder.write_surface(0, "steel square", x, square, v, omega);
+      if (f == 1) recorder.write_surface(3, "wall", x, square, v, omega);  // a body drawn from frame 1 on
+      EXPECT_THROW(recorder.write_surface(1, "bad", x, std::vector<std::int64_t>{0, 1, 2, 4}, v, omega),
+                   std::invalid_argument);  // index 4 of 4 vertices
+      EXPECT_THROW(recorder.write_surface(0, "twice", x, square, v, omega), std::invalid_argument);
+      recorder.end_frame();
+    }
+    recorder.close();
+    before = read_text(dir.path() / "result.xdmf");
+  }
+  const testing::XmlElement root = testing::parse_xml(before);
+  const auto collections = root.child("Domain")->all("Grid");
+  ASSERT_EQ(collections.size(), 3u);
+  EXPECT_EQ(collections[1]->attribute("Name"), "impactor_0");
+  EXPECT_EQ(collections[1]->all("Grid").size(), 2u);
+  EXPECT_EQ(collections[2]->attribute("Name"), "impactor_3");
+  EXPECT_EQ(collections[2]->all("Grid").size(), 1u);
+  EXPECT_NE(before.find("Value=\"steel square\""), std::string::npos);
+  {
+    testing::H5Reader frame(dir.path() / "frames/000001.h5");
+    EXPECT_EQ(frame.dims("/impactors/00/vertices"), (std::vector<hsize_t>{4, 2}));
+    EXPECT_EQ(frame.dims("/impactors/03/cells"), (std::vector<hsize_t>{1, 4}));
+    EXPECT_EQ(frame.doubles("/impactors/00/angular_velocity")[11], 2.0);
+  }
+  EXPECT_EQ(testing::check_xdmf(dir.path() / "result.xdmf", 2).problems.size(), 0u) << "the target's grids";
+  auto resumed = Recorder::resume(dir.path(), 2, 1.0);
+  resumed.close();
+  EXPECT_EQ(read_text(dir.path() / "result.xdmf"), before);
+}
 
 TEST(Xdmf, AttributeTypesFollowTheComponentCount) {
   EXPECT_STREQ(xdmf_attribute_type(1), "Scalar");

@@ -19,22 +19,53 @@ FIELDS = {"damage", "density", "plastic_strain", "pressure", "velocity"}
 failures = []
 
 
+def leaves(data):
+    """The datasets of a (nested) multiblock, in order: the target's grid, then each impactor's."""
+    if data.IsA("vtkDataSet"):
+        return [data]
+    found = []
+    pieces = data.IsA("vtkMultiPieceDataSet")
+    for i in range(data.GetNumberOfPieces() if pieces else data.GetNumberOfBlocks()):
+        block = data.GetPiece(i) if pieces else data.GetBlock(i)
+        if block is not None:
+            found += leaves(block)
+    return found
+
+
+def expected_surfaces():
+    """(vertices, cells) of each impactor, from the first frame's file."""
+    import h5py
+    with h5py.File(run + "/frames/000000.h5", "r") as f:
+        return [(f["impactors"][k]["vertices"].shape[0], f["impactors"][k]["cells"].shape[0])
+                for k in sorted(f["impactors"])] if "impactors" in f else []
+
+
+SURFACES = expected_surfaces()
+
+
 def check(reader, label):
     times = list(reader.TimestepValues or [])
     if len(times) != frames:
         failures.append(f"{label}: {len(times)} time steps, expected {frames}")
     for t in (times[:1] + times[-1:]) if times else [None]:
         reader.UpdatePipeline(t) if t is not None else reader.UpdatePipeline()
-        data = sm.Fetch(reader)
-        if data.IsA("vtkMultiBlockDataSet"):
-            data = data.GetBlock(0)
-        points, cells = data.GetNumberOfPoints(), data.GetNumberOfCells()
-        arrays = {data.GetPointData().GetArrayName(i) for i in range(data.GetPointData().GetNumberOfArrays())}
-        print(f"  {label} ({type(reader).__name__}) t = {t}: {points} points, {cells} cells, arrays {sorted(arrays)}")
-        if points != particles or cells != particles:
-            failures.append(f"{label} t = {t}: {points} points and {cells} cells, expected {particles} of each")
-        if not FIELDS <= arrays:
-            failures.append(f"{label} t = {t}: fields {sorted(FIELDS - arrays)} missing")
+        grids = leaves(sm.Fetch(reader))
+        if len(grids) != 1 + len(SURFACES):
+            failures.append(f"{label} t = {t}: {len(grids)} grids, expected the target and {len(SURFACES)} impactor(s)")
+            continue
+        for k, data in enumerate(grids):
+            what = "target" if k == 0 else f"impactor {k - 1}"
+            points, cells = data.GetNumberOfPoints(), data.GetNumberOfCells()
+            pd = data.GetPointData()
+            arrays = {pd.GetArrayName(i) for i in range(pd.GetNumberOfArrays())}
+            print(f"  {label} ({type(reader).__name__}) t = {t:.4g}: {what}: {points} points, {cells} cells, "
+                  f"arrays {sorted(arrays)}")
+            expected = (particles, particles) if k == 0 else SURFACES[k - 1]
+            fields = FIELDS if k == 0 else {"velocity", "angular_velocity"}
+            if (points, cells) != expected:
+                failures.append(f"{label} t = {t}: {what}: {points} points and {cells} cells, expected {expected}")
+            if not fields <= arrays:
+                failures.append(f"{label} t = {t}: {what}: fields {sorted(fields - arrays)} missing")
 
 
 default = OpenDataFile(xdmf)

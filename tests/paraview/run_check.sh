@@ -26,4 +26,10 @@ for run in a1 grain; do
   xvfb-run -a pvbatch tests/paraview/check_readers.py "$work/$run" "$(count "$work/$run")" "$(frames "$work/$run")" \
     "$work/$run.png" 2>&1 | grep -v '^$' || status=1
 done
+# The render script from a run folder, without arguments: the target in colour, the impactor in grey.
+echo "render:"
+xvfb-run -a pvbatch scripts/render.py "$work/a1" --no-animation 2>&1 | grep -v '^$' || status=1
+for picture in last crater; do
+  /usr/bin/python3 tests/paraview/check_picture.py "$work/a1/pictures/$picture.png" || status=1
+done
 exit $status
