@@ -60,6 +60,7 @@ Summary summarise(const scene::Scene& sc, const coupling::World<D>& world,
     s.impactors.push_back(m);
   }
   s.crater = crater;
+  s.target_hit = std::any_of(s.impactors.begin(), s.impactors.end(), [](const ImpactorSummary& m) { return !m.fixed; });
   {
     // The end face: towards the target's initial momentum (its dominant axis), else the top face.
     Eigen::Vector3d momentum = Eigen::Vector3d::Zero();
@@ -67,6 +68,7 @@ Summary summarise(const scene::Scene& sc, const coupling::World<D>& world,
       momentum += static_cast<double>(sc.target.body_particles[k]) * sc.target.bodies[k].velocity;
     int axis = 1;
     bool upper_end = true;
+    s.target_moves = momentum.norm() > 0.0;
     if (momentum.norm() > 0.0) {
       momentum.cwiseAbs().maxCoeff(&axis);
       upper_end = momentum[axis] > 0.0;
@@ -131,14 +133,20 @@ void write_summary(const std::filesystem::path& path, const Summary& s) {
     j.member("restitution", m.restitution).member("kinetic_energy", m.kinetic_energy).end_object();
   }
   j.end_array();
-  j.key("crater").begin_object();
-  j.member("depth_m", s.crater.depth).member("length_m", s.crater.length).member("lip_height_m", s.crater.lip_height);
-  j.member("area_m2", s.crater.area);
-  if (s.dimension == 3) j.member("volume_m3", s.crater.volume);
-  j.end_object();
-  j.member("eroded_mass", s.eroded_mass).member("eroded_mass_unit", s.dimension == 2 ? "kg/m" : "kg");
-  j.member("eroded_particles", s.eroded_particles);
-  {
+  j.key("quantities").begin_array();  // which of crater, erosion and target_extent this summary holds
+  if (s.target_hit) j.value("crater").value("erosion");
+  if (s.target_moves) j.value("target_extent");
+  j.end_array();
+  if (s.target_hit) {
+    j.key("crater").begin_object();
+    j.member("depth_m", s.crater.depth).member("length_m", s.crater.length).member("lip_height_m", s.crater.lip_height);
+    j.member("area_m2", s.crater.area);
+    if (s.dimension == 3) j.member("volume_m3", s.crater.volume);
+    j.end_object();
+    j.member("eroded_mass", s.eroded_mass).member("eroded_mass_unit", s.dimension == 2 ? "kg/m" : "kg");
+    j.member("eroded_particles", s.eroded_particles);
+  }
+  if (s.target_moves) {
     const sph::TargetExtent& x = s.extent;
     const char axis_names[] = "xyz";
     j.key("target_extent").begin_object();
@@ -249,14 +257,23 @@ Summary parse_summary(std::string_view json, const std::string& origin) {
       if (i.find("kinetic_energy")) m.kinetic_energy = i.number("kinetic_energy");  // absent before the ledger
       s.impactors.push_back(m);
     }
-    const output::JsonMembers crater = j.object("crater");
-    s.crater.depth = crater.number("depth_m");
-    s.crater.length = crater.number("length_m");
-    s.crater.lip_height = crater.number("lip_height_m");
-    if (crater.find("area_m2")) s.crater.area = crater.number("area_m2");
-    s.crater.volume = crater.find("volume_m3") ? crater.number("volume_m3") : s.crater.area;  // 2D: per metre
-    s.eroded_mass = j.number("eroded_mass");
-    s.eroded_particles = static_cast<std::size_t>(j.whole_number("eroded_particles", size_max));
+    // Summaries written before "quantities" hold the crater and the erosion always.
+    s.target_hit = !j.find("quantities") || j.find("crater");
+    s.target_moves = j.find("target_extent") != nullptr;
+    if (s.target_hit) {
+      const output::JsonMembers crater = j.object("crater");
+      s.crater.depth = crater.number("depth_m");
+      s.crater.length = crater.number("length_m");
+      s.crater.lip_height = crater.number("lip_height_m");
+      if (crater.find("area_m2")) s.crater.area = crater.number("area_m2");
+      s.crater.volume = crater.find("volume_m3") ? crater.number("volume_m3") : s.crater.area;  // 2D: per metre
+      s.eroded_mass = j.number("eroded_mass");
+      s.eroded_particles = static_cast<std::size_t>(j.whole_number("eroded_particles", size_max));
+    } else {
+      const double nan = std::numeric_limits<double>::quiet_NaN();  // not measured: no impactor hits the target
+      s.crater.depth = s.crater.length = s.crater.lip_height = s.crater.area = s.crater.volume = nan;
+      s.eroded_mass = nan;
+    }
     if (j.find("target_extent")) {
       const output::JsonMembers x = j.object("target_extent");
       s.extent.particles = static_cast<std::size_t>(x.whole_number("particles", size_max));
@@ -328,18 +345,30 @@ void print_summary(std::ostream& out, const Summary& s) {
       out << "  " << m.name << ": fixed\n";
       continue;
     }
-    out << "  " << m.name << ": rebound (" << m.rebound_velocity.x() << ", " << m.rebound_velocity.y() << ") m/s, angle "
-        << m.rebound_angle_deg << " deg, omega_z " << m.angular_velocity.z() << " rad/s, restitution "
-        << m.restitution << "\n";
+    const Eigen::Vector3d& v = m.rebound_velocity;
+    const Eigen::Vector3d& w = m.angular_velocity;
+    if (s.dimension == 2) {
+      out << "  " << m.name << ": rebound (" << v.x() << ", " << v.y() << ") m/s, angle " << m.rebound_angle_deg
+          << " deg, omega_z " << w.z() << " rad/s, restitution " << m.restitution << "\n";
+    } else {
+      out << "  " << m.name << ": rebound (" << v.x() << ", " << v.y() << ", " << v.z() << ") m/s, speed "
+          << m.rebound_speed << " m/s, omega (" << w.x() << ", " << w.y() << ", " << w.z() << ") rad/s, restitution "
+          << m.restitution << "\n";
+    }
   }
-  out << "  crater depth " << s.crater.depth * 1e6 << " um, length " << s.crater.length * 1e6 << " um, lip "
-      << s.crater.lip_height * 1e6 << " um; eroded " << s.eroded_particles << " particles (" << s.eroded_mass
-      << (s.dimension == 2 ? " kg/m" : " kg") << ")\n";
-  const char axis_names[] = "xyz";
-  out << "  target: " << s.extent.size()[0] * 1e3 << " x " << s.extent.size()[1] * 1e3;
-  if (s.dimension == 3) out << " x " << s.extent.size()[2] * 1e3;
-  out << " mm; width at its " << (s.extent.upper_end ? "upper " : "lower ") << axis_names[s.extent.axis]
-      << " end " << 2.0 * s.extent.end_radius * 1e3 << " mm\n";
+  if (s.target_hit)
+    out << "  crater depth " << s.crater.depth * 1e6 << " um, length " << s.crater.length * 1e6 << " um, lip "
+        << s.crater.lip_height * 1e6 << " um"
+        << (s.dimension == 3 ? ", volume " + std::to_string(s.crater.volume * 1e9) + " mm^3" : std::string())
+        << "; eroded " << s.eroded_particles << " particles (" << s.eroded_mass << (s.dimension == 2 ? " kg/m" : " kg")
+        << ")\n";
+  if (s.target_moves) {
+    const char axis_names[] = "xyz";
+    out << "  target: " << s.extent.size()[0] * 1e3 << " x " << s.extent.size()[1] * 1e3;
+    if (s.dimension == 3) out << " x " << s.extent.size()[2] * 1e3;
+    out << " mm; width at its " << (s.extent.upper_end ? "upper " : "lower ") << axis_names[s.extent.axis]
+        << " end " << 2.0 * s.extent.end_radius * 1e3 << " mm\n";
+  }
   for (std::size_t k = 0; k < s.bodies.size(); ++k)
     out << "  body " << k << ": centre of mass (" << s.bodies[k].centre_of_mass.x() << ", "
         << s.bodies[k].centre_of_mass.y() << ") m, velocity (" << s.bodies[k].velocity.x() << ", "

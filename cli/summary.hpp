@@ -52,6 +52,10 @@ struct Summary {
   long steps = 0;
   double simulated_time = 0.0, wall_time = 0.0;
   std::vector<ImpactorSummary> impactors;
+  // What applies to the scene (printed and written only then): the crater and the erosion where a
+  // moving impactor hits the target; the target's extent (length, foot) where the target moves
+  // (a rod on a wall, colliding bodies).
+  bool target_hit = true, target_moves = false;
   sph::CraterProfile crater;
   double eroded_mass = 0.0;
   std::size_t eroded_particles = 0;

@@ -58,6 +58,9 @@ TEST(GritRun, SmallImpactWritesEveryOutput) {
   EXPECT_EQ(member(summary, "particles"), "600");
   EXPECT_NE(member(summary, "rebound_velocity"), "");
   EXPECT_NE(member(summary, "plastic_work"), "0");
+  EXPECT_NE(summary.find("\"quantities\": [\n    \"crater\",\n    \"erosion\"\n  ]"), std::string::npos)
+      << "a target at rest, hit";
+  EXPECT_EQ(summary.find("\"target_extent\""), std::string::npos);
   // The XDMF sidecar references the frames written, 0, 0.5, ..., 3 us, for the target and the impactor.
   const std::string xdmf = read(o.out / "result.xdmf");
   std::size_t grids = 0, surfaces = 0;
@@ -222,6 +225,14 @@ TEST(GritRun, BodiesOnAFixedWallWriteTheirOutlineAndMotion) {
   EXPECT_EQ(member(summary, "end"), "\"lower\"");
   EXPECT_NE(member(summary, "end_width_m"), "");
   EXPECT_NE(summary.find("\"target_bodies\""), std::string::npos);
+  // Only what applies: no crater on a rod that hits a wall (the moving rod's "crater" meant nothing).
+  EXPECT_EQ(summary.find("\"crater\""), std::string::npos);
+  EXPECT_EQ(summary.find("\"eroded_mass\""), std::string::npos);
+  EXPECT_NE(summary.find("\"quantities\": [\n    \"target_extent\"\n  ]"), std::string::npos) << summary;
+  std::ostringstream printed;
+  grit::cli::print_summary(printed, r.summary);
+  EXPECT_EQ(printed.str().find("crater"), std::string::npos) << printed.str();
+  EXPECT_NE(printed.str().find("target: "), std::string::npos);
   // The one summary reader gives back what the run reported (grit bench accuracy measures bars so).
   const grit::cli::Summary back = grit::cli::read_summary(o.out / "summary.json");
   EXPECT_TRUE(back.impactors[0].fixed);
@@ -265,4 +276,23 @@ TEST(GritRun, MovingAwayWaitsUntilTheImpactorLeavesTheTarget) {
         << e.what();
   }
   fs::remove_all(o.out);
+}
+
+// In 3D the console gives every component of the rebound and of the spin (issue: a tumbling needle
+// that left at (42.4, 19.3, 14.1) m/s with (3119, 296, -18086) rad/s printed as (42.39, 19.34) and
+// omega_z only).
+TEST(GritRun, SummaryPrintsEveryComponentIn3D) {
+  grit::cli::Summary s;
+  s.dimension = 3;
+  grit::cli::ImpactorSummary m;
+  m.name = "needle";
+  m.rebound_velocity = Eigen::Vector3d(42.4, 19.3, 14.1);
+  m.angular_velocity = Eigen::Vector3d(3119.0, 296.0, -18086.0);
+  m.rebound_speed = m.rebound_velocity.norm();
+  s.impactors.push_back(m);
+  std::ostringstream out;
+  grit::cli::print_summary(out, s);
+  EXPECT_NE(out.str().find("rebound (42.4, 19.3, 14.1) m/s"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("omega (3119, 296, -1.809e+04) rad/s"), std::string::npos) << out.str();
+  EXPECT_EQ(out.str().find("omega_z"), std::string::npos);
 }
