@@ -7,8 +7,12 @@ Writes into PLOT_DIR (default RUN_DIR/plots), each only when its data exists:
   trajectory.png        impactor positions from /time_series/impactor_*/position
   angular_velocity.png  /time_series/impactor_*/angular_velocity
   energy.png            every /time_series/energy/* series
+  energy_stacked.png    the ledger's terms stacked against time: where the energy went
+  contact.png           contact force and moment on each impactor against time
   snapshot.png          the last frame, coloured by plastic_strain (else speed)
   crater.png            the top of the target per x bin, first and last frame
+  motion.png            the impactors' outlines at a few frames (their path and rotation) over the
+                        target's surface before and after (from the frames' /impactors groups)
 Missing data is skipped with a message; the script fails only when result.h5 cannot be read.
 The vertical axis is the last coordinate of the run's dimension (y in 2D, z in 3D); impactor
 series of 2D runs may hold 3 components (z = 0).
@@ -220,6 +224,142 @@ def plot_crater(f, out, bins):
     say(f"maximum crater depth {depth:.6g} m")
 
 
+def hull(points):
+    """Convex hull of 2D points, counter-clockwise (monotone chain): a 3D surface seen from the side."""
+    p = sorted(map(tuple, points))
+    if len(p) < 3:
+        return np.asarray(p)
+
+    def half(sequence):
+        chain = []
+        for q in sequence:
+            while len(chain) >= 2 and ((chain[-1][0] - chain[-2][0]) * (q[1] - chain[-2][1]) -
+                                       (chain[-1][1] - chain[-2][1]) * (q[0] - chain[-2][0])) <= 0:
+                chain.pop()
+            chain.append(q)
+        return chain[:-1]
+
+    return np.asarray(half(p) + half(reversed(p)))
+
+
+def plot_motion(f, out, bins):
+    """The impactors' outlines at a few frames over the target's surface before and after, with the
+    centre-of-mass path and each outline's rotation from the first frame."""
+    frames = frame_names(f)
+    if not frames or "position" not in f[f"frames/{frames[0]}"]:
+        return say("no frames with position: motion over the profile skipped")
+    with_bodies = [name for name in frames if "impactors" in f[f"frames/{name}"]]
+    if not with_bodies:
+        return say("the frames hold no impactor surface (a run of an older grit): motion over the profile skipped")
+    first = f[f"frames/{frames[0]}/position"][...]
+    dimension = first.shape[1]
+    keep, h, v = side_view(first, dimension)
+    dx = spacing(first)
+    lo, hi = h[keep].min(), h[keep].max()
+    edges = np.linspace(lo, hi, max(1, min(bins, int((hi - lo) / (1.5 * dx)))) + 1)
+    centres = 0.5 * (edges[:-1] + edges[1:])
+    fig, ax = plt.subplots(figsize=(9, 5))
+    for name, style in ((frames[0], ":"), (frames[-1], "-")):
+        profile = surface_profile(f[f"frames/{name}/position"][...], dimension, edges, 3.0 * dx)
+        ok = np.isfinite(profile)
+        ax.plot(centres[ok], profile[ok], style, color="0.3", label=f"target surface, frame {name}")
+    shown = with_bodies[:: max(1, len(with_bodies) // 8)]
+    if shown[-1] != with_bodies[-1]:
+        shown.append(with_bodies[-1])
+    colours = plt.cm.plasma(np.linspace(0.0, 0.85, len(shown)))
+    vertical = 1 if dimension == 2 else 2
+    for body in sorted(f[f"frames/{with_bodies[0]}/impactors"]):
+        label = f[f"frames/{with_bodies[0]}/impactors/{body}"].attrs["name"]
+        centre = series(f, f"impactor_{int(body)}/position")  # the centre of mass, every sample
+        if centre is not None:
+            path = centre[1].reshape(len(centre[1]), -1)
+            ax.plot(path[:, 0], path[:, vertical], color="C0", linewidth=1, label=f"{label}: centre of mass")
+        for name, colour in zip(shown, colours):
+            g = f[f"frames/{name}/impactors"]
+            if body not in g:
+                continue
+            x = g[body]["vertices"][...]
+            outline = x[:, [0, vertical]] if dimension == 2 else hull(x[:, [0, vertical]])
+            closed = np.vstack([outline, outline[:1]])
+            t = f[f"frames/{name}"].attrs.get("time", float("nan"))
+            ax.plot(closed[:, 0], closed[:, 1], color=colour, linewidth=1.2, label=f"t = {t * 1e6:.1f} us")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set(xlabel="x (m)", ylabel="vertical (m)", title="impactor over the target profile")
+    ax.legend(fontsize=7, ncol=2)
+    ax.grid(alpha=0.3)
+    save(fig, out, "motion.png")
+
+
+def plot_contact(f, out):
+    """Contact force and moment on each impactor against time."""
+    names = [i for i in impactors(f) if f"time_series/{i}/force" in f and f"time_series/{i}/torque" in f]
+    if not names:
+        return say("no /time_series/impactor_*/force and torque: contact loads skipped")
+    fig, (ax_f, ax_m) = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
+    for name in names:
+        t, force = series(f, f"{name}/force")
+        _, torque = series(f, f"{name}/torque")
+        force, torque = force.reshape(len(force), -1), torque.reshape(len(torque), -1)
+        plane = dimension_of(f, force.shape[1]) == 2
+        for c, label in zip(range(2 if plane else 3), "xyz"):
+            ax_f.plot(t * 1e6, force[:, c], label=f"{name} F{label}")
+        for c, label in ([(2, "z")] if plane else list(zip(range(3), "xyz"))):
+            ax_m.plot(t * 1e6, torque[:, c], label=f"{name} M{label}")
+    ax_f.set(ylabel=f"contact force ({unit(f, f'time_series/{names[0]}/force')})", title="contact loads on the impactor")
+    ax_m.set(xlabel="time (us)", ylabel=f"contact moment ({unit(f, f'time_series/{names[0]}/torque')})")
+    for ax in (ax_f, ax_m):
+        ax.legend(fontsize=8)
+        ax.grid(alpha=0.3)
+    save(fig, out, "contact.png")
+
+
+# The ledger's terms that together hold the initial energy (docs/energy.md), bottom to top, with labels.
+LEDGER = [("impactor_translational", "impactor, translation"), ("impactor_rotational", "impactor, rotation"),
+          ("target_kinetic", "target kinetic"), ("contact_spring", "contact springs"),
+          ("volumetric_work", "pressure (EOS) work"), ("elastic_deviatoric", "elastic deviatoric"),
+          ("plastic_work", "plastic work"), ("fracture_energy", "work of fracture"),
+          ("viscous_heat", "artificial viscosity"), ("artificial_stress_work", "artificial stress"),
+          ("damping_loss", "contact damping"), ("friction_loss", "contact friction"),
+          ("collision_loss", "rigid collisions"), ("constitutive_residual", "constitutive residual")]
+
+
+def plot_energy_stacked(f, out):
+    """Where the energy went: the ledger's terms stacked against time, against the initial total."""
+    if "time_series/energy/plastic_work" not in f:
+        return say("no /time_series/energy ledger: stacked energy skipped")
+    t, _ = series(f, "energy/plastic_work")
+    terms, labels = [], []
+    for name, label in LEDGER:
+        if f"time_series/energy/{name}" not in f:
+            continue
+        _, e = series(f, f"energy/{name}")
+        e = e.reshape(len(e), -1)[:, 0]
+        if name == "xsph_work":
+            e = -e
+        if np.max(np.abs(e)) == 0.0:
+            continue  # a term this run never booked
+        terms.append(e)
+        labels.append(label)
+    if f"time_series/energy/xsph_work" in f:
+        _, x = series(f, "energy/xsph_work")
+        x = -x.reshape(len(x), -1)[:, 0]
+        if np.max(np.abs(x)) > 0.0:
+            terms.append(x)
+            labels.append("XSPH")
+    total = np.sum(terms, axis=0)
+    fig, ax = plt.subplots(figsize=(9, 5))
+    # Terms that dip below zero (pressure work in expansion, a residual) are drawn from zero by stackplot
+    # as they are: the thin black line is their sum, which must lie on the initial total.
+    ax.stackplot(t * 1e6, np.clip(terms, 0.0, None), labels=labels, alpha=0.85)
+    ax.plot(t * 1e6, total, color="k", linewidth=0.8, label="sum of the terms")
+    ax.axhline(total[0], color="k", linestyle="--", linewidth=0.8, label="initial total")
+    u = unit(f, "time_series/energy/plastic_work")
+    ax.set(xlabel="time (us)", ylabel=f"energy ({u})", title="where the energy went")
+    ax.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.0, 0.5))
+    ax.grid(alpha=0.3)
+    save(fig, out, "energy_stacked.png")
+
+
 def save(fig, out, name):
     fig.tight_layout()
     path = os.path.join(out, name)
@@ -246,8 +386,11 @@ def main():
         plot_trajectory(f, out)
         plot_angular_velocity(f, out)
         plot_energy(f, out)
+        plot_energy_stacked(f, out)
+        plot_contact(f, out)
         plot_snapshot(f, out)
         plot_crater(f, out, args.bins)
+        plot_motion(f, out, args.bins)
 
 
 if __name__ == "__main__":

@@ -53,6 +53,13 @@ void write_block_frames(Recorder& recorder, int dimension, bool plastic) {
     recorder.write_field("position", position, static_cast<std::size_t>(dimension), "m");
     recorder.write_field("velocity", velocity, static_cast<std::size_t>(dimension), "m/s");
     if (plastic) recorder.write_field("plastic_strain", plastic_strain, 1, "1");
+    if (dimension == 2 && plastic) {  // a 0.2 mm square falling onto the dent
+      const double y = 7e-4 - 1e-4 * frame;
+      const std::vector<double> square = {4e-4, y, 6e-4, y, 6e-4, y + 2e-4, 4e-4, y + 2e-4}, v(8, -100.0);
+      const std::vector<std::int64_t> outline = {0, 1, 2, 3};
+      const double omega[3] = {0.0, 0.0, 1e4};
+      recorder.write_surface(0, "square", square, outline, v, omega);
+    }
     recorder.end_frame();
   }
 }
@@ -76,14 +83,19 @@ TEST(PlotScript, WritesEveryPngForASyntheticRun) {
       recorder.append_series("impactor_0/position", x, "m");
       const double omega[3] = {0.0, 0.0, 1e4 * t / 2e-6};
       recorder.append_series("impactor_0/angular_velocity", omega, "rad/s");
-      recorder.append_series("energy/kinetic_impactor", 1e-3 * (1 - t / 2e-6), "J");
+      recorder.append_series("energy/impactor_translational", 1e-3 * (1 - t / 2e-6), "J");
       recorder.append_series("energy/plastic_work", 0.8e-3 * t / 2e-6, "J");
+      recorder.append_series("energy/viscous_heat", 0.2e-3 * t / 2e-6, "J");
+      const double force[3] = {-1e3 * t / 2e-6, 5e3 * (1 - t / 2e-6), 0.0}, torque[3] = {0.0, 0.0, 2.0};
+      recorder.append_series("impactor_0/force", force, "N/m");
+      recorder.append_series("impactor_0/torque", torque, "N m/m");
       recorder.end_sample();
     }
   }
   std::string output;
   ASSERT_EQ(run_script(dir.path(), dir / "plots", output), 0) << output;
-  for (const char* png : {"trajectory.png", "angular_velocity.png", "energy.png", "snapshot.png", "crater.png"})
+  for (const char* png : {"trajectory.png", "angular_velocity.png", "energy.png", "energy_stacked.png", "contact.png",
+                          "snapshot.png", "crater.png", "motion.png"})
     EXPECT_TRUE(is_png(dir / "plots" / png)) << png << "\n" << output;
   EXPECT_NE(output.find("maximum crater depth"), std::string::npos) << output;
 }
@@ -103,6 +115,9 @@ TEST(PlotScript, SkipsMissingSeriesWithAMessage3D) {
   EXPECT_FALSE(std::filesystem::exists(dir / "plots" / "energy.png"));
   EXPECT_NE(output.find("trajectory skipped"), std::string::npos) << output;
   EXPECT_NE(output.find("energy budget skipped"), std::string::npos) << output;
+  EXPECT_NE(output.find("stacked energy skipped"), std::string::npos) << output;
+  EXPECT_NE(output.find("contact loads skipped"), std::string::npos) << output;
+  EXPECT_NE(output.find("motion over the profile skipped"), std::string::npos) << output;
 }
 
 }  // namespace
