@@ -2,11 +2,18 @@
 // Al6061-T6 block with Johnson-Cook strength, damage and kernel gradient correction, at several
 // sizes, 2D and 3D, on 1 and 2 threads. Figures, not pass/fail: see docs/performance.md.
 #include <omp.h>
+#include <signal.h>
 #include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <iostream>
+#include <thread>
+#include <vector>
 
 #include "commands.hpp"
 #include "sph/constitutive/materials.hpp"
@@ -79,9 +86,43 @@ void bench_one(long target_size, int threads, int steps_requested, double smooth
 
 }  // namespace
 
+// --busy: one spinning child process per core, the load other users' jobs put on a shared node;
+// they are killed when the measurement ends (and die with the parent: PR_SET_PDEATHSIG is not needed,
+// the destructor runs on every return path of run_bench_sph).
+class CompetingLoad {
+ public:
+  explicit CompetingLoad(bool on) {
+    if (!on) return;
+    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+    for (unsigned k = 0; k < cores; ++k) {
+      const pid_t child = fork();
+      if (child == 0) {
+        volatile unsigned long spin = 0;
+        while (true) spin = spin + 1;  // until killed
+      }
+      if (child > 0) children_.push_back(child);
+    }
+    std::printf("competing load: %zu spinning processes (one per core)\n", children_.size());
+  }
+  ~CompetingLoad() {
+    for (const pid_t child : children_) kill(child, SIGKILL);
+    for (const pid_t child : children_) waitpid(child, nullptr, 0);
+  }
+  CompetingLoad(const CompetingLoad&) = delete;
+  CompetingLoad& operator=(const CompetingLoad&) = delete;
+
+ private:
+  std::vector<pid_t> children_;
+};
+
 int run_bench_sph(const BenchOptions& o) {
   std::printf("grit bench sph: Al6061-T6, Johnson-Cook + damage + KGC + artificial viscosity, "
               "cubic spline, clamped base\n");
+  const char* spin = std::getenv("GOMP_SPINCOUNT");
+  const char* policy = std::getenv("OMP_WAIT_POLICY");
+  std::printf("OpenMP waiting: GOMP_SPINCOUNT=%s, OMP_WAIT_POLICY=%s\n", spin ? spin : "(unset)",
+              policy ? policy : "(unset)");
+  const CompetingLoad load(o.busy);
   for (int d : o.dimensions)
     for (double ratio : o.smoothing_ratios)
       for (long size : o.sizes)

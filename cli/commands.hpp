@@ -42,6 +42,7 @@ struct BenchOptions {
   int steps = 0;  // 0: chosen per size for ~2 s of work
   std::vector<std::string> pair_cache = {"on"};  // "on", "off": numerics.pair_cache
   bool stages = false;  // print each stage's share of the step
+  bool busy = false;    // measure with every core kept busy by as many spinning processes
   std::vector<double> smoothing_ratios = {1.3};  // h/dx values: neighbour counts (3D: 1.3 ~ 70, 1.0 ~ 30)
 };
 int run_bench_sph(const BenchOptions& options);

@@ -4,6 +4,7 @@
 #include <exception>
 #include <iostream>
 
+#include "cli/openmp_wait.hpp"
 #include "commands.hpp"
 #include "sweep/sweep.hpp"
 
@@ -22,6 +23,7 @@ const CLI::Validator kFolderGiven(
 }  // namespace
 
 int main(int argc, char** argv) {
+  grit::cli::bound_openmp_spinning(argv);  // before any OpenMP call: may start grit again
   CLI::App app{"grit: SPH erosion by impacts of rigid angular particles"};
   app.set_version_flag("--version", std::string("grit ") + GRIT_VERSION);
   app.require_subcommand(1);
@@ -83,6 +85,8 @@ int main(int argc, char** argv) {
   bench_sph->add_option("--pair-cache", bench.pair_cache, "numerics.pair_cache values to run (on, off)")
       ->check(CLI::IsMember({"on", "off"}));
   bench_sph->add_flag("--stages", bench.stages, "Print each stage's share of the step time");
+  bench_sph->add_flag("--busy", bench.busy,
+                      "Keep every core busy with as many spinning processes while measuring (a shared machine)");
   bench_sph->add_option("--smoothing-ratio", bench.smoothing_ratios, "h/dx values to run (sets the neighbour count)")
       ->check(CLI::Range(1.0, 2.0));  // numerics.smoothing_ratio's range
 

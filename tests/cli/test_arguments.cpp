@@ -93,3 +93,18 @@ TEST(Arguments, AFolderOfOtherFilesIsNeverOverwritten) {
   fs::remove_all(dir);
   fs::remove_all(own);
 }
+
+// grit bounds how long its OpenMP threads spin (cli/openmp_wait.hpp): started without the variables it
+// sets them and starts again, so the run's runtime sees GOMP_SPINCOUNT; a user's own choice is kept.
+TEST(Arguments, OpenMpSpinningIsBoundedUnlessTheUserChoseOtherwise) {
+  const std::string bench = " bench sph --dim 2 --sizes 1000 --threads 1 --steps 1";
+  Outcome o;
+  const int raw = grit::output::testing::run_command(
+      std::string("env -u GOMP_SPINCOUNT -u OMP_WAIT_POLICY ") + GRIT_EXECUTABLE + bench, o.output);
+  ASSERT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 0) << o.output;
+  EXPECT_NE(o.output.find("GOMP_SPINCOUNT=10000, OMP_WAIT_POLICY=(unset)"), std::string::npos) << o.output;
+  Outcome mine;
+  grit::output::testing::run_command(std::string("env -u GOMP_SPINCOUNT OMP_WAIT_POLICY=passive ") + GRIT_EXECUTABLE + bench,
+                                     mine.output);
+  EXPECT_NE(mine.output.find("GOMP_SPINCOUNT=(unset), OMP_WAIT_POLICY=passive"), std::string::npos) << mine.output;
+}
