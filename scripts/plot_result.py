@@ -14,7 +14,7 @@ Writes into PLOT_DIR (default RUN_DIR/plots), each only when its data exists:
   motion.png            the impactors' outlines at a few frames (their path and rotation) over the
                         target's surface before and after (from the frames' /impactors groups)
 Missing data is skipped with a message; the script fails only when result.h5 cannot be read.
-The vertical axis is the last coordinate of the run's dimension (y in 2D, z in 3D); impactor
+The vertical axis is y, grit's up axis in 2D and 3D (3D side views take a central slab in z); impactor
 series of 2D runs may hold 3 components (z = 0).
 """
 import argparse
@@ -73,7 +73,7 @@ def plot_trajectory(f, out):
         t, x = series(f, f"{name}/position")
         x = x.reshape(len(x), -1)
         dimension = min(dimension_of(f, x.shape[1]), x.shape[1])  # 2D runs may store (x, y, 0)
-        vertical = dimension - 1
+        vertical = 1  # y is up in 2D and 3D
         ax_path.plot(x[:, 0], x[:, vertical], marker=".", markersize=3, label=name)
         for c, label in zip(range(dimension), "xyz"):
             ax_time.plot(t, x[:, c], label=f"{name} {label}")
@@ -140,15 +140,15 @@ def spacing(x):
 
 
 def side_view(x, dimension):
-    """Horizontal and vertical coordinates; in 3D the particles of a central slab in y (10 % of
-    the y extent, at least two particle spacings thick)."""
+    """Horizontal (x) and vertical (y, grit's up axis in 2D and 3D) coordinates; in 3D the particles
+    of a central slab in z (10 % of the z extent, at least two particle spacings thick)."""
     if dimension == 2:
         return np.ones(len(x), dtype=bool), x[:, 0], x[:, 1]
-    y = x[:, 1]
-    middle = 0.5 * (y.min() + y.max())
-    half = max(0.05 * (y.max() - y.min()), spacing(x))
-    keep = np.abs(y - middle) <= half
-    return keep, x[:, 0], x[:, 2]
+    z = x[:, 2]
+    middle = 0.5 * (z.min() + z.max())
+    half = max(0.05 * (z.max() - z.min()), spacing(x))
+    keep = np.abs(z - middle) <= half
+    return keep, x[:, 0], x[:, 1]
 
 
 def plot_snapshot(f, out):
@@ -267,7 +267,7 @@ def plot_motion(f, out, bins):
     if shown[-1] != with_bodies[-1]:
         shown.append(with_bodies[-1])
     colours = plt.cm.plasma(np.linspace(0.0, 0.85, len(shown)))
-    vertical = 1 if dimension == 2 else 2
+    vertical = 1  # y is up in 2D and 3D
     for body in sorted(f[f"frames/{with_bodies[0]}/impactors"]):
         label = f[f"frames/{with_bodies[0]}/impactors/{body}"].attrs["name"]
         centre = series(f, f"impactor_{int(body)}/position")  # the centre of mass, every sample

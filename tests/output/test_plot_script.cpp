@@ -37,14 +37,14 @@ void write_block_frames(Recorder& recorder, int dimension, bool plastic) {
           const double x = (i + 0.5) * dx, y = (j + 0.5) * dx;
           const double push = dent * std::exp(-std::pow((x - 5e-4) / 1.5e-4, 2)) * y / 5e-4;
           position.push_back(x);
+          position.push_back(y - push);  // y is up in 2D and 3D
           if (dimension == 3) position.push_back((k + 0.5) * dx);
-          position.push_back(y - push);
           for (int c = 0; c < dimension; ++c) velocity.push_back(c == dimension - 1 ? -push * 1e5 : 0.0);
           plastic_strain.push_back(push / 5e-5);
         }
     if (frame == 2) {  // an ejecta particle far above the surface
       position.insert(position.end(), {5e-4, 3e-3});
-      if (dimension == 3) position.insert(position.end() - 1, 5e-5);
+      if (dimension == 3) position.push_back(5e-5);
       velocity.insert(velocity.end(), static_cast<std::size_t>(dimension), 10.0);
       plastic_strain.push_back(0.0);
     }
