@@ -4,6 +4,8 @@
 // penetration of a fast corner, independence of the rigid backend, substeps and several
 // impactors.
 #include <gtest/gtest.h>
+
+#include "tests/support/omp_threads.hpp"
 #include <omp.h>
 
 #include <cmath>
@@ -162,10 +164,14 @@ TEST(Impact, OneAndTwoThreadsGiveIdenticalBits) {
   c.plastic = true;
   c.max_steps = 400;  // well into the contact
   c.expect_rebound = false;
-  omp_set_num_threads(1);
-  const Outcome one = run(c);
-  omp_set_num_threads(2);
-  const Outcome two = run(c);
+  const Outcome one = [&] {
+    const grit::testing::ScopedThreads threads(1);
+    return run(c);
+  }();
+  const Outcome two = [&] {
+    const grit::testing::ScopedThreads threads(2);
+    return run(c);
+  }();
   EXPECT_EQ(one.velocity, two.velocity);
   EXPECT_EQ(one.angular_velocity, two.angular_velocity);
 }

@@ -1,5 +1,6 @@
-// The same force and torque history through every backend gives the same
-// trajectory, within the first-order term that the test computes.
+// The same force and torque history through each rigid engine (Bullet, ODE) gives the reference
+// integrator's trajectory, within the first-order term that the test computes. The reference is
+// not compared with itself.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -56,10 +57,7 @@ TEST_P(BackendAgreement, PlanarHistoryMatchesTheReferenceUpToTheKnownFirstOrderT
     position_offset += 0.5 * dt * dt * load.force / m.mass;
     angle_offset += 0.5 * dt * dt * load.torque.z() / m.inertia(2, 2);
   }
-  if (!testing::is_first_order(GetParam())) {
-    position_offset.setZero();
-    angle_offset = 0.0;
-  }
+  ASSERT_TRUE(testing::is_first_order(GetParam())) << "an engine steps by semi-implicit Euler";
   const Pose a = solver->pose(0), b = reference->pose(0);
   // Rounding: N steps of a few ulps of the displacement (~1e-3 m) and angle.
   EXPECT_LT((a.position - b.position - position_offset).norm(), 1e-15);
@@ -102,16 +100,12 @@ double spatial_difference(const std::string& backend, double dt) {
 TEST_P(BackendAgreement, SpatialHistoryDiffersFromTheReferenceAtFirstOrder) {
   const double coarse = spatial_difference(GetParam(), 2e-8);
   const double fine = spatial_difference(GetParam(), 1e-8);
-  if (testing::is_first_order(GetParam())) {
-    EXPECT_NEAR(coarse / fine, 2.0, 0.2) << "coarse " << coarse << " fine " << fine;
-    // The size of the first-order term: omega dt ~ 1e-3 per step, of the same order in the result.
-    EXPECT_LT(coarse, 1e-2 * 3e4);
-  } else {
-    EXPECT_EQ(coarse, 0.0);
-  }
+  EXPECT_NEAR(coarse / fine, 2.0, 0.2) << "coarse " << coarse << " fine " << fine;
+  // The size of the first-order term: omega dt ~ 1e-3 per step, of the same order in the result.
+  EXPECT_LT(coarse, 1e-2 * 3e4);
 }
 
-GRIT_FOR_EACH_BACKEND(BackendAgreement);
+GRIT_FOR_EACH_ENGINE(BackendAgreement);
 
 }  // namespace
 }  // namespace grit::rigid

@@ -1,6 +1,8 @@
 // The cell-list neighbour search equals a brute-force all-pairs search on random clouds, in 2D
 // and 3D, and gives identical lists (same order) on 1 and 2 threads.
 #include <gtest/gtest.h>
+
+#include "tests/support/omp_threads.hpp"
 #include <omp.h>
 
 #include <algorithm>
@@ -41,7 +43,7 @@ void check_against_brute_force(std::size_t n, double radius) {
   const auto expected = brute_force<D>(x, radius);
   std::vector<std::vector<Index>> lists[2];
   for (int threads : {1, 2}) {
-    omp_set_num_threads(threads);
+    const grit::testing::ScopedThreads scoped(threads);
     NeighbourGrid<D> grid;
     grid.build(x, radius);
     ASSERT_EQ(grid.size(), x.size());
@@ -56,7 +58,6 @@ void check_against_brute_force(std::size_t n, double radius) {
     }
     EXPECT_EQ(grid.pair_count(), pairs);
   }
-  omp_set_num_threads(2);
   EXPECT_EQ(lists[0], lists[1]) << "the neighbour order depends on the thread count";
 }
 
