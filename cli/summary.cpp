@@ -69,7 +69,7 @@ Summary summarise(const scene::Scene& sc, const coupling::World<D>& world,
     int axis = 1;
     bool upper_end = true;
     s.target_moves = momentum.norm() > 0.0;
-    if (momentum.norm() > 0.0) {
+    if (s.target_moves) {
       momentum.cwiseAbs().maxCoeff(&axis);
       upper_end = momentum[axis] > 0.0;
     }
@@ -356,12 +356,13 @@ void print_summary(std::ostream& out, const Summary& s) {
           << m.restitution << "\n";
     }
   }
-  if (s.target_hit)
+  if (s.target_hit) {
     out << "  crater depth " << s.crater.depth * 1e6 << " um, length " << s.crater.length * 1e6 << " um, lip "
-        << s.crater.lip_height * 1e6 << " um"
-        << (s.dimension == 3 ? ", volume " + std::to_string(s.crater.volume * 1e9) + " mm^3" : std::string())
-        << "; eroded " << s.eroded_particles << " particles (" << s.eroded_mass << (s.dimension == 2 ? " kg/m" : " kg")
+        << s.crater.lip_height * 1e6 << " um";
+    if (s.dimension == 3) out << ", volume " << s.crater.volume * 1e9 << " mm^3";
+    out << "; eroded " << s.eroded_particles << " particles (" << s.eroded_mass << (s.dimension == 2 ? " kg/m" : " kg")
         << ")\n";
+  }
   if (s.target_moves) {
     const char axis_names[] = "xyz";
     out << "  target: " << s.extent.size()[0] * 1e3 << " x " << s.extent.size()[1] * 1e3;

@@ -320,7 +320,8 @@ LEDGER = [("impactor_translational", "impactor, translation"), ("impactor_rotati
           ("plastic_work", "plastic work"), ("fracture_energy", "work of fracture"),
           ("viscous_heat", "artificial viscosity"), ("artificial_stress_work", "artificial stress"),
           ("damping_loss", "contact damping"), ("friction_loss", "contact friction"),
-          ("collision_loss", "rigid collisions"), ("constitutive_residual", "constitutive residual")]
+          ("collision_loss", "rigid collisions"), ("constitutive_residual", "constitutive residual"),
+          ("xsph_work", "XSPH")]  # xsph_work is booked with the opposite sign: drawn negated
 
 
 def plot_energy_stacked(f, out):
@@ -340,16 +341,10 @@ def plot_energy_stacked(f, out):
             continue  # a term this run never booked
         terms.append(e)
         labels.append(label)
-    if f"time_series/energy/xsph_work" in f:
-        _, x = series(f, "energy/xsph_work")
-        x = -x.reshape(len(x), -1)[:, 0]
-        if np.max(np.abs(x)) > 0.0:
-            terms.append(x)
-            labels.append("XSPH")
     total = np.sum(terms, axis=0)
     fig, ax = plt.subplots(figsize=(9, 5))
-    # Terms that dip below zero (pressure work in expansion, a residual) are drawn from zero by stackplot
-    # as they are: the thin black line is their sum, which must lie on the initial total.
+    # Terms that dip below zero (pressure work in expansion, a residual) are clipped to zero in the
+    # stack; the thin black line is the sum as booked, which must lie on the initial total.
     ax.stackplot(t * 1e6, np.clip(terms, 0.0, None), labels=labels, alpha=0.85)
     ax.plot(t * 1e6, total, color="k", linewidth=0.8, label="sum of the terms")
     ax.axhline(total[0], color="k", linestyle="--", linewidth=0.8, label="initial total")

@@ -48,6 +48,12 @@ double temperature_of(const Particles<D>& p, std::size_t i, const Material& mate
   return p.temperature.empty() ? material.initial_temperature : p.temperature[i];
 }
 
+// The hold of a failed particle (update_pressure): its density at least the zero-pressure density rho_0p(e).
+template <class Eos, int D>
+void hold_failed_density(const Eos& eos, Particles<D>& p, std::size_t i) {
+  p.density[i] = std::max(p.density[i], eos.zero_pressure_density(p.specific_internal_energy[i]));
+}
+
 }  // namespace
 
 // A failed particle (damage 1) carries no tension: where continuity has dilated it below the
@@ -69,7 +75,7 @@ void update_pressure(Particles<D>& p, const Material& material, bool strength) {
         for (std::size_t i = 0; i < n; ++i) {
           const double e = p.specific_internal_energy[i];
           const bool failed = damage && p.damage[i] >= 1.0;
-          if (failed) p.density[i] = std::max(p.density[i], eos.zero_pressure_density(e));
+          if (failed) hold_failed_density(eos, p, i);
           const double rho = p.density[i];
           double pressure = eos.pressure(rho, e);
           if (failed) {
@@ -149,11 +155,7 @@ namespace {
 // nothing reads density or pressure between here and the next update_pressure but MLS).
 template <int D>
 void enter_failed_state(Particles<D>& p, std::size_t i, const Material& material) {
-  std::visit(
-      [&](const auto& eos) {
-        p.density[i] = std::max(p.density[i], eos.zero_pressure_density(p.specific_internal_energy[i]));
-      },
-      material.eos);
+  std::visit([&](const auto& eos) { hold_failed_density(eos, p, i); }, material.eos);
   p.pressure[i] = failed_pressure(p.pressure[i]);
 }
 
@@ -164,40 +166,41 @@ void accumulate_damage(Particles<D>& p, const Material& material, double particl
   const std::size_t n = p.size();
   const JohnsonCookDamage& law = material.damage;
   const bool softens = law.softens();
-  // The criterion's increment depsp / eps_f of each particle (0 without plastic flow).
-  const auto criterion_of = [&](std::size_t i) {
-    const double deps = p.plastic_strain_increment[i];
-    if (deps == 0.0 || p.damage[i] >= 1.0) return 0.0;
-    const double sigma_eq = von_mises(full_deviator(p, i));
+  const auto strain_rate_of = [&](std::size_t i) {
     const Eigen::Matrix3d L = full_tensor<D>(p.velocity_gradient[i]);
-    return law.damage_increment(deps, stress_triaxiality(p.pressure[i], sigma_eq),
-                                equivalent_strain_rate(0.5 * (L + L.transpose())), temperature_of(p, i, material));
+    return equivalent_strain_rate(0.5 * (L + L.transpose()));
+  };
+  // The criterion's increment depsp / eps_f of a flowing particle at equivalent strain rate `rate`.
+  const auto criterion_of = [&](std::size_t i, double rate) {
+    const double sigma_eq = von_mises(full_deviator(p, i));
+    return law.damage_increment(p.plastic_strain_increment[i], stress_triaxiality(p.pressure[i], sigma_eq), rate,
+                                temperature_of(p, i, material));
   };
   const std::vector<double>* averaged = nullptr;
   if (nonlocal) {
     std::vector<double>& local = nonlocal->local(n);
 #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) local[i] = criterion_of(i);
+    for (std::size_t i = 0; i < n; ++i)
+      local[i] = p.plastic_strain_increment[i] == 0.0 || p.damage[i] >= 1.0 ? 0.0 : criterion_of(i, strain_rate_of(i));
     averaged = &nonlocal->average(p);
   }
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (p.damage[i] >= 1.0) continue;
     const double deps = p.plastic_strain_increment[i];
-    // Nonlocal: a particle without flow of its own can still reach the criterion (its neighbourhood
-    // has), and softens once it flows.
-    const double criterion = averaged ? (*averaged)[i] : deps == 0.0 ? 0.0 : criterion_of(i);
     if (deps == 0.0) {
-      p.damage_initiation[i] += criterion;
+      // Nonlocal: a particle without flow of its own can still reach the criterion (its
+      // neighbourhood has), and softens once it flows.
+      if (averaged) p.damage_initiation[i] += (*averaged)[i];
       continue;
     }
+    const double rate = strain_rate_of(i);
+    const double criterion = averaged ? (*averaged)[i] : criterion_of(i, rate);
     if (!softens) {
       p.damage[i] = std::min(1.0, p.damage[i] + criterion);
     } else if (p.damage_initiation[i] >= 1.0) {
       // Softening starts the step after the criterion is met; it is driven by the undamaged flow
       // stress, so that the work up to D = 1 is G_f / L per unit volume (damage.hpp).
-      const Eigen::Matrix3d L = full_tensor<D>(p.velocity_gradient[i]);
-      const double rate = equivalent_strain_rate(0.5 * (L + L.transpose()));
       const double undamaged = material.flow.flow_stress(p.plastic_strain[i], rate, temperature_of(p, i, material));
       p.damage[i] = std::min(1.0, p.damage[i] + law.softening_increment(undamaged, deps, particle_size));
     }

@@ -30,7 +30,6 @@ class NonlocalAverage {
  public:
   // radius R [m] (> 0); skin [m]: how far a particle may move between builds (the SPH skin).
   void build(const Array<Vec<D>>& x, double radius, double skin);
-  bool built_for(std::size_t n) const { return grid_.size() == n; }
 
   // The local field to average, one value per particle (resized at the first call, then reused).
   std::vector<double>& local(std::size_t n) {
@@ -40,7 +39,6 @@ class NonlocalAverage {
   // Averages local() over the material of p (positions of now, volumes m/rho). Failed particles get 0.
   const std::vector<double>& average(const Particles<D>& p);
 
-  double radius() const { return radius_; }
   std::size_t bytes() const {
     return grid_.bytes() + (local_.capacity() + averaged_.capacity()) * sizeof(double);
   }

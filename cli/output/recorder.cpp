@@ -113,6 +113,20 @@ void remove_frame_files(const fs::path& frames, std::size_t first) {
   for (const fs::path& path : doomed) fs::remove(path, error);
 }
 
+// One dataset of doubles or int64s, shape `dims` (rank 1 or 2), without compression.
+template <class T>
+void write_array(hid_t location, const std::string& name, std::span<const T> values, std::vector<hsize_t> dims,
+                 const fs::path& file) {
+  Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose);
+  const hid_t file_type = std::is_same_v<T, double> ? H5T_IEEE_F64LE : H5T_STD_I64LE;
+  const hid_t memory_type = std::is_same_v<T, double> ? H5T_NATIVE_DOUBLE : H5T_NATIVE_INT64;
+  Handle dataset(check(H5Dcreate2(location, name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                       file, "cannot create " + name),
+                 H5Dclose);
+  if (!values.empty() && H5Dwrite(dataset.get(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
+    h5::fail(file, "cannot write " + name);
+}
+
 // Writes DIR/frames/polyvertex.h5 (replaced atomically) with the vertex list 0 .. n-1 for every
 // particle count n the frames have, unless `written` already holds exactly those counts.
 void write_polyvertex(const fs::path& directory, const std::vector<XdmfFrame>& frames, std::vector<std::size_t>& written) {
@@ -127,15 +141,7 @@ void write_polyvertex(const fs::path& directory, const std::vector<XdmfFrame>& f
   for (const std::size_t n : counts) {
     index.resize(n);
     for (std::size_t i = 0; i < n; ++i) index[i] = static_cast<std::int64_t>(i);
-    const hsize_t dims[1] = {n};
-    Handle space(H5Screate_simple(1, dims, nullptr), H5Sclose);
-    const std::string name = polyvertex_dataset(n);
-    Handle dataset(check(H5Dcreate2(file.get(), name.c_str(), H5T_STD_I64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT,
-                                    H5P_DEFAULT),
-                         tmp, "cannot create " + name),
-                   H5Dclose);
-    if (n > 0 && H5Dwrite(dataset.get(), H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, index.data()) < 0)
-      h5::fail(tmp, "cannot write " + name);
+    write_array<std::int64_t>(file.get(), polyvertex_dataset(n), index, {n}, tmp);
   }
   close_file(file, tmp);
   rename_file(tmp, path);
@@ -393,20 +399,6 @@ void Recorder::write_field(std::string_view name, std::span<const double> values
 
 namespace {
 
-template <class T>
-void write_array(hid_t location, const std::string& name, std::span<const T> values, std::size_t rows, std::size_t columns,
-                 const fs::path& file) {
-  const hsize_t dims[2] = {rows, columns};
-  Handle space(H5Screate_simple(2, dims, nullptr), H5Sclose);
-  const hid_t file_type = std::is_same_v<T, double> ? H5T_IEEE_F64LE : H5T_STD_I64LE;
-  const hid_t memory_type = std::is_same_v<T, double> ? H5T_NATIVE_DOUBLE : H5T_NATIVE_INT64;
-  Handle dataset(check(H5Dcreate2(location, name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-                       file, "cannot create " + name),
-                 H5Dclose);
-  if (!values.empty() && H5Dwrite(dataset.get(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
-    h5::fail(file, "cannot write " + name);
-}
-
 std::string surface_group(std::size_t index) {
   std::string digits = std::to_string(index);
   if (digits.size() < 2) digits.insert(0, 2 - digits.size(), '0');
@@ -446,12 +438,12 @@ void Recorder::write_surface(std::size_t index, std::string_view name, std::span
                  "cannot create group " + group),
            H5Gclose);
   h5::write_attribute(g.get(), "name", name, s.frame_tmp);
-  write_array<double>(g.get(), "vertices", vertices, m, d, s.frame_tmp);
-  write_array<std::int64_t>(g.get(), "cells", cells, cells.size() / per_cell, per_cell, s.frame_tmp);
-  write_array<double>(g.get(), "velocity", velocity, m, d, s.frame_tmp);
+  write_array<double>(g.get(), "vertices", vertices, {m, d}, s.frame_tmp);
+  write_array<std::int64_t>(g.get(), "cells", cells, {cells.size() / per_cell, per_cell}, s.frame_tmp);
+  write_array<double>(g.get(), "velocity", velocity, {m, d}, s.frame_tmp);
   std::vector<double> omega(3 * m);
   for (std::size_t i = 0; i < m; ++i) std::copy(angular_velocity.begin(), angular_velocity.end(), omega.begin() + 3 * i);
-  write_array<double>(g.get(), "angular_velocity", std::span<const double>(omega), m, 3, s.frame_tmp);
+  write_array<double>(g.get(), "angular_velocity", std::span<const double>(omega), {m, 3}, s.frame_tmp);
   s.current.surfaces.push_back({index, std::string(name), group, m, cells.size() / per_cell});
 }
 

@@ -28,19 +28,24 @@ std::string number(double value) {
   return std::string(text, static_cast<std::size_t>(result.ptr - text));
 }
 
-void append_data_item(std::string& out, const XdmfFrame& frame, const XdmfField& field, const char* indent) {
-  out += indent;
-  out += "<DataItem Dimensions=\"";
-  out += std::to_string(frame.particle_count);
-  if (field.components > 1) {
-    out += ' ';
-    out += std::to_string(field.components);
-  }
-  out += "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">";
-  append_xml(out, frame.file);
-  out += ":/";
-  append_xml(out, field.name);
+// <DataItem> referencing FILE:PATH (PATH from the file's root, "/..."), inside a Topology, Geometry or Attribute.
+void append_data_item(std::string& out, const std::string& dimensions, const char* number_type, std::string_view file,
+                      std::string_view path) {
+  out += "          <DataItem Dimensions=\"" + dimensions + "\" NumberType=\"" + number_type +
+         "\" Precision=\"8\" Format=\"HDF\">";
+  append_xml(out, file);
+  out += ':';
+  append_xml(out, path);
   out += "</DataItem>\n";
+}
+
+void append_field_item(std::string& out, const XdmfFrame& frame, const XdmfField& field) {
+  std::string dimensions = std::to_string(frame.particle_count);
+  if (field.components > 1) {
+    dimensions += ' ';
+    dimensions += std::to_string(field.components);
+  }
+  append_data_item(out, dimensions, "Float", frame.file, "/" + field.name);
 }
 
 }  // namespace
@@ -60,10 +65,7 @@ namespace {
 
 void append_reference(std::string& out, const XdmfFrame& frame, const XdmfSurface& surface, const char* dataset,
                       const std::string& dimensions, const char* number_type) {
-  out += "          <DataItem Dimensions=\"" + dimensions + "\" NumberType=\"" + number_type +
-         "\" Precision=\"8\" Format=\"HDF\">";
-  append_xml(out, frame.file + ":/" + surface.group + "/" + dataset);
-  out += "</DataItem>\n";
+  append_data_item(out, dimensions, number_type, frame.file, "/" + surface.group + "/" + dataset);
 }
 
 // One temporal collection per body: its surface (a polygon in 2D, triangles in 3D) at each frame
@@ -134,14 +136,12 @@ std::string xdmf_document(int dimension, const std::vector<XdmfFrame>& frames) {
     out += "\" GridType=\"Uniform\">\n";
     out += "        <Time Value=\"" + number(frame.time) + "\"/>\n";
     out += "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" + n + "\" NodesPerElement=\"1\">\n";
-    out += "          <DataItem Dimensions=\"" + n + "\" NumberType=\"Int\" Precision=\"8\" Format=\"HDF\">";
-    append_xml(out, std::string(polyvertex_file) + ":" + polyvertex_dataset(frame.particle_count));
-    out += "</DataItem>\n";
+    append_data_item(out, n, "Int", polyvertex_file, polyvertex_dataset(frame.particle_count));
     out += "        </Topology>\n";
     for (const XdmfField& field : frame.fields) {
       if (field.name != "position") continue;
       out += dimension == 2 ? "        <Geometry GeometryType=\"XY\">\n" : "        <Geometry GeometryType=\"XYZ\">\n";
-      append_data_item(out, frame, field, "          ");
+      append_field_item(out, frame, field);
       out += "        </Geometry>\n";
     }
     for (const XdmfField& field : frame.fields) {
@@ -151,7 +151,7 @@ std::string xdmf_document(int dimension, const std::vector<XdmfFrame>& frames) {
       out += "\" AttributeType=\"";
       out += xdmf_attribute_type(field.components);
       out += "\" Center=\"Node\">\n";
-      append_data_item(out, frame, field, "          ");
+      append_field_item(out, frame, field);
       out += "        </Attribute>\n";
     }
     out += "      </Grid>\n";

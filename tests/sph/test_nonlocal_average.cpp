@@ -73,6 +73,23 @@ TEST(NonlocalAverage, QuadraticFieldConvergesToTheContinuumAverage) {
   EXPECT_LT(previous_error, 1e-3) << "at R/dx = 12 the quadrature is within 0.1 %";
 }
 
+TEST(NonlocalAverage, NeighboursWeighByTheirVolume) {
+  // Three particles on a line, the outer two at R/2 (w = (1 - 1/4)^2 = 9/16), of twice and half the
+  // centre's volume (densities rho/2 and 2 rho at equal mass): the centre's average is
+  // (V f0 + 2V w f1 + V/2 w f2) / (V + 2V w + V/2 w).
+  const double R = 100e-6, rho = 2700.0, m = rho * 2.5e-9;
+  Particles<2> p;
+  p.add(Vec<2>(0.0, 0.0), Vec<2>::Zero(), m, rho);
+  p.add(Vec<2>(-0.5 * R, 0.0), Vec<2>::Zero(), m, 0.5 * rho);
+  p.add(Vec<2>(0.5 * R, 0.0), Vec<2>::Zero(), m, 2.0 * rho);
+  NonlocalAverage<2> avg;
+  avg.build(p.position, R, 0.0);
+  std::vector<double>& f = avg.local(3);
+  f = {1.0, 3.0, 5.0};
+  const double w = 9.0 / 16.0;
+  EXPECT_NEAR(avg.average(p)[0], (1.0 + 2.0 * w * 3.0 + 0.5 * w * 5.0) / (1.0 + 2.0 * w + 0.5 * w), 1e-15);
+}
+
 TEST(NonlocalAverage, NothingBeyondTheRadiusAndNoFailedParticleCounts) {
   const double dx = 50e-6, R = 120e-6;
   Particles<2> p = lattice(5, dx);
