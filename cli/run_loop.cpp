@@ -126,12 +126,13 @@ void write_frame(output::Recorder& rec, const coupling::World<D>& world, const s
                  std::vector<double>& scratch) {
   const auto& p = world.target().particles();
   rec.begin_frame(at.time + world.time(), at.steps + world.steps(), p.size());
-  p.for_each_field([&](const char* name, const char* unit, const auto& field) {
+  p.for_each_field([&](const sph::FieldInfo& f, const auto& field) {
+    const char* name = f.name;
     const bool wanted = std::string_view(name) == "position" ||
                         std::find(sc.output.fields.begin(), sc.output.fields.end(), name) != sc.output.fields.end();
     if (!wanted || field.empty()) return;
     const std::size_t components = flatten(field, scratch);
-    rec.write_field(name, scratch, components, unit);
+    rec.write_field(name, scratch, components, f.unit);
   });
   for (std::size_t k = 0; k < world.impactor_count(); ++k) write_surface(rec, world, k);
   rec.end_frame();

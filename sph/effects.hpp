@@ -9,24 +9,10 @@
 #include <vector>
 
 #include "sph/constitutive/materials.hpp"
+#include "sph/effect.hpp"
 #include "sph/kernel.hpp"
 
 namespace grit::sph {
-
-// The effects a scene can list, in pipeline order (after the target's: the scene-level ones).
-enum class Effect {
-  elasticity,
-  plasticity,
-  thermal_softening,
-  damage,
-  artificial_viscosity,
-  artificial_stress,
-  kernel_gradient_correction,
-  mls_density,
-  xsph,
-  gravity,   // the target's and the impactors' (the flag is Effects::gravity, a vector)
-  friction,  // the contact's (coupling), not the target's: no Effects flag
-};
 
 // Each flag switches one effect; an effect that is off allocates no field and runs no code. Which
 // effects exist, their names, what each needs and what it does are declared once, in kEffectTable.

@@ -16,8 +16,8 @@ namespace grit::sph {
 template <int D>
 void write_fields(bytes::ByteWriter& out, const Particles<D>& p) {
   out.value<std::uint64_t>(p.size());
-  p.for_each_field([&](const char* name, const char*, const auto& field) {
-    out.text(name);
+  p.for_each_field([&](const FieldInfo& f, const auto& field) {
+    out.text(f.name);
     out.array(field);
   });
 }
@@ -32,7 +32,8 @@ void read_fields(bytes::ByteReader& in, Particles<D>& p, const std::string& orig
   if (made && n != p.size())
     throw std::runtime_error(origin + ": it holds " + std::to_string(n) + " particles, the scene makes " +
                              std::to_string(p.size()));
-  p.for_each_field([&](const char* name, const char*, auto& field) {
+  p.for_each_field([&](const FieldInfo& f, auto& field) {
+    const char* name = f.name;
     const std::string stored = in.text();
     if (stored != name) throw std::runtime_error(origin + ": field '" + stored + "' where '" + name + "' was expected");
     const bool allocated = !field.empty();

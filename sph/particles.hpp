@@ -4,10 +4,12 @@
 // (an empty array means "not allocated").
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "sph/effect.hpp"
 #include "sph/types.hpp"
 
 namespace grit::sph {
@@ -15,6 +17,25 @@ namespace grit::sph {
 // How a particle moves: free particles follow the momentum equation; clamped particles
 // (the target's base and sides) keep zero velocity but still carry density and stress.
 enum class Motion : std::uint8_t { free = 0, clamped = 1 };
+
+// What a field is: the one declaration of each, in Particles::visit_fields. An optional field exists
+// while its owner is on (refined by `when`) and starts at `start`; Target allocates by these.
+enum class FieldWhen : std::uint8_t {
+  owner_on,
+  plane_strain,               // and in 2D only (the out-of-plane deviator)
+  owner_or_viscosity_switch,  // or a viscosity switch is on (it reads the last velocity gradient too)
+  viscosity_factor,           // a viscosity switch that keeps a factor (balsara, morris_monaghan)
+  viscosity_reconstruction,   // the reconstruction switch (it keeps a gradient instead)
+};
+enum class FieldStart : std::uint8_t { zero, one, identity, initial_temperature };
+struct FieldInfo {
+  const char* name;
+  const char* unit;             // SI
+  std::optional<Effect> owner;  // none: always present
+  const char* meaning;          // unit and meaning, for docs/scenes.md
+  FieldWhen when = FieldWhen::owner_on;
+  FieldStart start = FieldStart::zero;
+};
 
 template <int D>
 struct Particles {
@@ -88,7 +109,7 @@ struct Particles {
                                   std::to_string(n) + " particles");
     std::size_t kept = 0;
     for (std::size_t i = 0; i < n; ++i) kept += keep[i] ? 1 : 0;
-    for_each_field([&](const char*, const char*, auto& field) {
+    for_each_field([&](const FieldInfo&, auto& field) {
       if (field.empty()) return;
       std::size_t to = 0;
       for (std::size_t i = 0; i < n; ++i)
@@ -98,8 +119,9 @@ struct Particles {
     return n - kept;
   }
 
-  // Calls f(name, unit, array) for every field, allocated or not (empty when not), in a fixed
-  // order: output, checkpoints and memory accounting all walk this one list.
+  // Calls f(info, array) for every field, allocated or not (empty when not), in a fixed order: the
+  // one declaration of the fields. Output, checkpoints, memory accounting, the scene's output.fields
+  // and the target's allocation (by each field's owner, FieldInfo) all walk this list.
   template <class F>
   void for_each_field(F&& f) {
     visit_fields(*this, f);
@@ -112,7 +134,7 @@ struct Particles {
   // Bytes held by particle fields (capacity, not size: what the process really keeps).
   std::size_t bytes() const {
     std::size_t total = 0;
-    for_each_field([&](const char*, const char*, const auto& a) {
+    for_each_field([&](const FieldInfo&, const auto& a) {
       total += a.capacity() * sizeof(typename std::decay_t<decltype(a)>::value_type);
     });
     return total;
@@ -121,39 +143,58 @@ struct Particles {
  private:
   template <class Self, class F>
   static void visit_fields(Self& p, F& f) {
-    f("position", "m", p.position);
-    f("velocity", "m/s", p.velocity);
-    f("acceleration", "m/s^2", p.acceleration);
-    f("mass", D == 2 ? "kg/m" : "kg", p.mass);
-    f("density", "kg/m^3", p.density);
-    f("density_rate", "kg/(m^3 s)", p.density_rate);
-    f("specific_internal_energy", "J/kg", p.specific_internal_energy);
-    f("energy_rate", "W/kg", p.energy_rate);
-    f("pressure", "Pa", p.pressure);
-    f("sound_speed", "m/s", p.sound_speed);
-    f("motion", "1", p.motion);
-    f("id", "1", p.id);
-    f("deviatoric_stress", "Pa", p.deviatoric_stress);
-    f("stress_zz", "Pa", p.stress_zz);
-    f("velocity_gradient", "1/s", p.velocity_gradient);
-    f("gradient_correction", "1", p.gradient_correction);
-    f("artificial_stress", "m^5/(kg s^2)", p.artificial_stress);
-    f("xsph_velocity", "m/s", p.xsph_velocity);
-    f("plastic_strain", "1", p.plastic_strain);
-    f("plastic_strain_increment", "1", p.plastic_strain_increment);
-    f("plastic_work", "J/kg", p.plastic_work);
-    f("temperature", "K", p.temperature);
-    f("damage", "1", p.damage);
-    f("damage_initiation", "1", p.damage_initiation);
-    f("volumetric_work", "J/kg", p.volumetric_work);
-    f("deviatoric_work", "J/kg", p.deviatoric_work);
-    f("viscous_heat", "J/kg", p.viscous_heat);
-    f("artificial_stress_work", "J/kg", p.artificial_stress_work);
-    f("fracture_energy", "J/kg", p.fracture_energy);
-    f("xsph_work", "J/kg", p.xsph_work);
-    f("density_reset_heat", "J/kg", p.density_reset_heat);
-    f("viscosity_switch", "1", p.viscosity_switch);
-    f("viscosity_gradient", "1/s", p.viscosity_gradient);
+    using enum Effect;
+    using enum FieldWhen;
+    using enum FieldStart;
+    using I = FieldInfo;
+    f(I{"position", "m", {}, "m"}, p.position);
+    f(I{"velocity", "m/s", {}, "m/s (half step)"}, p.velocity);
+    f(I{"acceleration", "m/s^2", {}, "m/s^2"}, p.acceleration);
+    f(I{"mass", D == 2 ? "kg/m" : "kg", {}, "kg (kg per metre of thickness in 2D)"}, p.mass);
+    f(I{"density", "kg/m^3", {}, "kg/m^3"}, p.density);
+    f(I{"density_rate", "kg/(m^3 s)", {}, "kg/(m^3 s)"}, p.density_rate);
+    f(I{"specific_internal_energy", "J/kg", {}, "J/kg"}, p.specific_internal_energy);
+    f(I{"energy_rate", "W/kg", {}, "W/kg"}, p.energy_rate);
+    f(I{"pressure", "Pa", {}, "Pa, compression positive"}, p.pressure);
+    f(I{"sound_speed", "m/s", {}, "m/s"}, p.sound_speed);
+    f(I{"motion", "1", {}, "0 free, 1 clamped"}, p.motion);
+    f(I{"id", "1", {}, "original particle index"}, p.id);
+    f(I{"deviatoric_stress", "Pa", elasticity, "Pa, in-plane deviator s"}, p.deviatoric_stress);
+    f(I{"stress_zz", "Pa", elasticity, "Pa, out-of-plane deviator (2D only)", plane_strain}, p.stress_zz);
+    f(I{"velocity_gradient", "1/s", elasticity, "1/s, L = dv/dx", owner_or_viscosity_switch}, p.velocity_gradient);
+    f(I{"gradient_correction", "1", kernel_gradient_correction, "KGC matrix B", owner_on, identity},
+      p.gradient_correction);
+    f(I{"artificial_stress", "m^5/(kg s^2)", artificial_stress, "m^5/(kg s^2), R of Gray et al."}, p.artificial_stress);
+    f(I{"xsph_velocity", "m/s", xsph, "m/s, smoothed advection velocity"}, p.xsph_velocity);
+    f(I{"plastic_strain", "1", plasticity, "equivalent plastic strain"}, p.plastic_strain);
+    f(I{"plastic_strain_increment", "1", plasticity, "of the last step"}, p.plastic_strain_increment);
+    f(I{"plastic_work", "J/kg", plasticity, "J/kg dissipated by plastic flow"}, p.plastic_work);
+    f(I{"temperature", "K", thermal_softening, "K", owner_on, initial_temperature}, p.temperature);
+    f(I{"damage", "1", damage,
+        "damage D: the Johnson-Cook sum (instant) or the softening (fracture_energy), failed at >= 1"},
+      p.damage);
+    f(I{"damage_initiation", "1", damage,
+        "Johnson-Cook criterion sum: met at 1; evolution = fracture_energy softens from there"},
+      p.damage_initiation);
+    f(I{"volumetric_work", "J/kg", {}, "J/kg, pressure (EOS) work booked by the energy equation"}, p.volumetric_work);
+    f(I{"deviatoric_work", "J/kg", elasticity, "J/kg, deviatoric stress work booked by the energy equation"},
+      p.deviatoric_work);
+    f(I{"viscous_heat", "J/kg", artificial_viscosity, "J/kg, artificial-viscosity heating"}, p.viscous_heat);
+    f(I{"artificial_stress_work", "J/kg", artificial_stress, "J/kg, work of the artificial stress"},
+      p.artificial_stress_work);
+    f(I{"fracture_energy", "J/kg", damage,
+        "J/kg, work of fracture: softening work and the deviator released at failure"},
+      p.fracture_energy);
+    f(I{"xsph_work", "J/kg", xsph, "J/kg, work of the forces on the XSPH correction of the motion"}, p.xsph_work);
+    f(I{"density_reset_heat", "J/kg", mls_density, "J/kg, EOS energy the MLS density resets turned into heat"},
+      p.density_reset_heat);
+    f(I{"viscosity_switch", "1", artificial_viscosity, "factor on alpha and beta set by numerics.viscosity_switch",
+        viscosity_factor, one},
+      p.viscosity_switch);
+    f(I{"viscosity_gradient", "1/s", artificial_viscosity,
+        "the last step's velocity gradient the viscosity extrapolates with (viscosity_switch = \"reconstruction\")",
+        viscosity_reconstruction},
+      p.viscosity_gradient);
   }
 };
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 #include "sph/kernel_correction.hpp"
@@ -37,42 +38,48 @@ Target<D>::Target(TargetModel model, Particles<D> particles)
 }
 
 template <int D>
+bool Target<D>::field_exists(const FieldInfo& f) const {
+  if (!f.owner) return true;
+  const bool owner = model_.effects.on(*f.owner);
+  const bool reconstruction = model_.numerics.viscosity_switch == ViscositySwitch::reconstruction;
+  switch (f.when) {
+    case FieldWhen::owner_on:
+      return owner;
+    case FieldWhen::plane_strain:
+      return owner && D == 2;
+    case FieldWhen::owner_or_viscosity_switch:
+      return owner || viscosity_switch_on();
+    case FieldWhen::viscosity_factor:
+      return owner && viscosity_switch_on() && !reconstruction;
+    case FieldWhen::viscosity_reconstruction:
+      return owner && viscosity_switch_on() && reconstruction;
+  }
+  return false;
+}
+
+// Every field its declaration (Particles::visit_fields) says exists, at its start value where it is
+// not filled yet (the always-present ones are, by Particles::add, but for the ledger's
+// volumetric_work): a viscosity switch starts at full viscosity (factor 1, no gradient yet).
+template <int D>
 void Target<D>::allocate_effect_fields() {
-  const Effects& fx = model_.effects;
   Particles<D>& p = particles_;
   const std::size_t n = p.size();
-  if (fx.elasticity) {
-    ensure(p.deviatoric_stress, n, Mat<D>::Zero());
-    ensure(p.velocity_gradient, n, Mat<D>::Zero());
-    if constexpr (D == 2) ensure(p.stress_zz, n, 0.0);
-  }
-  if (fx.plasticity) {
-    ensure(p.plastic_strain, n, 0.0);
-    ensure(p.plastic_strain_increment, n, 0.0);
-    ensure(p.plastic_work, n, 0.0);
-  }
-  if (fx.thermal_softening) ensure(p.temperature, n, model_.material.initial_temperature);
-  if (fx.damage) ensure(p.damage, n, 0.0);
-  if (fx.damage) ensure(p.damage_initiation, n, 0.0);
-  if (fx.kernel_gradient_correction) ensure(p.gradient_correction, n, Mat<D>::Identity());
-  if (fx.artificial_stress) ensure(p.artificial_stress, n, Mat<D>::Zero());
-  if (fx.xsph) ensure(p.xsph_velocity, n, Vec<D>::Zero());
-  // The ledger (sph/energy_ledger.hpp): one field per term the energy equation books.
-  ensure(p.volumetric_work, n, 0.0);
-  if (fx.elasticity) ensure(p.deviatoric_work, n, 0.0);
-  if (fx.artificial_viscosity) ensure(p.viscous_heat, n, 0.0);
-  if (fx.artificial_stress) ensure(p.artificial_stress_work, n, 0.0);
-  if (fx.damage) ensure(p.fracture_energy, n, 0.0);
-  if (fx.xsph) ensure(p.xsph_work, n, 0.0);
-  if (fx.mls_density) ensure(p.density_reset_heat, n, 0.0);
-  if (viscosity_switch_on()) {
-    // Full viscosity until the first velocity gradient is known (factor 1, or nothing to extrapolate with).
-    if (model_.numerics.viscosity_switch == ViscositySwitch::reconstruction)
-      ensure(p.viscosity_gradient, n, Mat<D>::Zero());
-    else
-      ensure(p.viscosity_switch, n, 1.0);
-    ensure(p.velocity_gradient, n, Mat<D>::Zero());
-  }
+  p.for_each_field([&](const FieldInfo& f, auto& field) {
+    using T = typename std::decay_t<decltype(field)>::value_type;
+    if (!field_exists(f)) return;
+    if constexpr (std::is_same_v<T, double>) {
+      const double start = f.start == FieldStart::one                   ? 1.0
+                           : f.start == FieldStart::initial_temperature ? model_.material.initial_temperature
+                                                                        : 0.0;
+      ensure(field, n, start);
+    } else if constexpr (std::is_same_v<T, Mat<D>>) {
+      ensure(field, n, f.start == FieldStart::identity ? Mat<D>(Mat<D>::Identity()) : Mat<D>(Mat<D>::Zero()));
+    } else if constexpr (std::is_same_v<T, Vec<D>>) {
+      ensure(field, n, Vec<D>::Zero());
+    } else if (f.owner) {
+      throw std::logic_error(std::string("Target: field '") + f.name + "' has an owner but no start value of its type");
+    }  // else: motion and id, which Particles::add fills
+  });
   for (std::size_t i = 0; i < n; ++i)
     if (p.motion[i] == Motion::clamped) p.velocity[i].setZero();
 }

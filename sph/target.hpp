@@ -75,6 +75,7 @@ class Target {
 
  private:
   void allocate_effect_fields();
+  bool field_exists(const FieldInfo& f) const;  // under this model
   bool neighbours_outdated() const;
   void build_stage_list();
   bool viscosity_switch_on() const {

@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-#include "sph/effects.hpp"
+#include "sph/effect.hpp"
 
 namespace grit::sph {
 

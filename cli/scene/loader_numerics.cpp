@@ -158,9 +158,9 @@ void Loader::read_output() {
         problems_.add(at ? at : o.table(), display_,
                       "key 'output.fields' lists \"" + field + "\", which needs effect '" + std::string(f.effect) +
                           "': add \"" + std::string(f.effect) + "\" to effects, or remove the field");
-      if (field == "stress_zz" && dimension_ == 3)
+      if (f.two_dimensional_only && dimension_ == 3)
         problems_.add(at ? at : o.table(), display_,
-                      "key 'output.fields' lists \"stress_zz\", which exists only in 2D (plane strain)");
+                      "key 'output.fields' lists \"" + field + "\", which exists only in 2D (plane strain)");
     }
   }
   // position is in every frame (the recorder and the ParaView sidecar need it): first, listed or not.

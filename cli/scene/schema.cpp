@@ -13,6 +13,7 @@
 
 #include "rigid/registry.hpp"
 #include "sph/effects.hpp"
+#include "sph/particles.hpp"
 
 namespace grit::scene {
 
@@ -20,44 +21,6 @@ namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 using T = ValueType;
-
-// The names of sph::Particles::for_each_field (tests/scene checks that the lists agree).
-constexpr OutputField kOutputFields[] = {
-    {"position", "", "m"},
-    {"velocity", "", "m/s (half step)"},
-    {"acceleration", "", "m/s^2"},
-    {"mass", "", "kg (kg per metre of thickness in 2D)"},
-    {"density", "", "kg/m^3"},
-    {"density_rate", "", "kg/(m^3 s)"},
-    {"specific_internal_energy", "", "J/kg"},
-    {"energy_rate", "", "W/kg"},
-    {"pressure", "", "Pa, compression positive"},
-    {"sound_speed", "", "m/s"},
-    {"motion", "", "0 free, 1 clamped"},
-    {"id", "", "original particle index"},
-    {"deviatoric_stress", "elasticity", "Pa, in-plane deviator s"},
-    {"stress_zz", "elasticity", "Pa, out-of-plane deviator (2D only)"},
-    {"velocity_gradient", "elasticity", "1/s, L = dv/dx"},
-    {"gradient_correction", "kernel_gradient_correction", "KGC matrix B"},
-    {"artificial_stress", "artificial_stress", "m^5/(kg s^2), R of Gray et al."},
-    {"xsph_velocity", "xsph", "m/s, smoothed advection velocity"},
-    {"plastic_strain", "plasticity", "equivalent plastic strain"},
-    {"plastic_strain_increment", "plasticity", "of the last step"},
-    {"plastic_work", "plasticity", "J/kg dissipated by plastic flow"},
-    {"temperature", "thermal_softening", "K"},
-    {"damage", "damage", "damage D: the Johnson-Cook sum (instant) or the softening (fracture_energy), failed at >= 1"},
-    {"damage_initiation", "damage", "Johnson-Cook criterion sum: met at 1; evolution = fracture_energy softens from there"},
-    {"volumetric_work", "", "J/kg, pressure (EOS) work booked by the energy equation"},
-    {"deviatoric_work", "elasticity", "J/kg, deviatoric stress work booked by the energy equation"},
-    {"viscous_heat", "artificial_viscosity", "J/kg, artificial-viscosity heating"},
-    {"artificial_stress_work", "artificial_stress", "J/kg, work of the artificial stress"},
-    {"fracture_energy", "damage", "J/kg, work of fracture: softening work and the deviator released at failure"},
-    {"xsph_work", "xsph", "J/kg, work of the forces on the XSPH correction of the motion"},
-    {"density_reset_heat", "mls_density", "J/kg, EOS energy the MLS density resets turned into heat"},
-    {"viscosity_switch", "artificial_viscosity", "factor on alpha and beta set by numerics.viscosity_switch"},
-    {"viscosity_gradient", "artificial_viscosity",
-     "the last step's velocity gradient the viscosity extrapolates with (viscosity_switch = \"reconstruction\")"},
-};
 
 std::vector<KeySpec> build_schema() {
   std::vector<KeySpec> s;
@@ -107,7 +70,7 @@ std::vector<std::string> names_of_effects() {
 
 std::vector<std::string> names_of_fields() {
   std::vector<std::string> names;
-  for (const OutputField& f : kOutputFields) names.emplace_back(f.name);
+  for (const OutputField& f : output_fields()) names.emplace_back(f.name);
   return names;
 }
 
@@ -226,7 +189,18 @@ std::vector<const KeySpec*> child_keys(std::string_view parent) {
   return out;
 }
 
-std::span<const OutputField> output_fields() { return kOutputFields; }
+std::span<const OutputField> output_fields() {
+  // Read off the fields' one declaration (sph::Particles::visit_fields).
+  static const std::vector<OutputField> fields = [] {
+    std::vector<OutputField> out;
+    sph::Particles<2>{}.for_each_field([&](const sph::FieldInfo& f, const auto&) {
+      out.push_back({f.name, f.owner ? sph::info(*f.owner).name : std::string_view(), f.meaning,
+                     f.when == sph::FieldWhen::plane_strain});
+    });
+    return out;
+  }();
+  return fields;
+}
 
 namespace {
 
@@ -318,7 +292,7 @@ std::string scene_reference_markdown() {
     out << " |\n";
   }
   out << "\n### Output fields\n\n| field | needs effect | unit / meaning |\n|---|---|---|\n";
-  for (const OutputField& f : kOutputFields)
+  for (const OutputField& f : output_fields())
     out << "| `" << f.name << "` | " << code(f.effect) << " | " << f.meaning << " |\n";
   return out.str();
 }

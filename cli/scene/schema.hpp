@@ -77,11 +77,13 @@ const KeySpec* find_key(std::string_view path);
 // The keys directly under a schema path ("" for the top level), in schema order.
 std::vector<const KeySpec*> child_keys(std::string_view parent);
 
-// Particle fields accepted in output.fields, and the effect each needs ("" for always present).
+// Particle fields accepted in output.fields, and the effect each needs ("" for always present),
+// as sph::Particles declares them.
 struct OutputField {
   std::string_view name;
   std::string_view effect;
   std::string_view meaning;
+  bool two_dimensional_only = false;  // the plane-strain out-of-plane deviator
 };
 std::span<const OutputField> output_fields();
 

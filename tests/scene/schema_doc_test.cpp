@@ -84,15 +84,16 @@ TEST(SceneSchema, DefaultsAreThoseOfSphNumericsAndContactModel) {
 TEST(SceneSchema, OutputFieldsAreTheParticleFields) {
   std::vector<std::string> particle_fields;
   sph::Particles<2>{}.for_each_field(
-      [&](const char* name, const char*, const auto&) { particle_fields.emplace_back(name); });
+      [&](const sph::FieldInfo& f, const auto&) { particle_fields.emplace_back(f.name); });
   std::vector<std::string> accepted;
   for (const OutputField& f : output_fields()) accepted.emplace_back(f.name);
   EXPECT_EQ(particle_fields, accepted);
 }
 
-// The output fields' effect column is what the target allocates: a field listed with effect X exists
-// once X (and what X needs) is on, no field listed with an effect exists when every effect is off,
-// and the fields listed with none always exist. (Two lists, kept in agreement by this test.)
+// The fields' one declaration (sph::Particles::visit_fields, each field's owner) drives both the
+// schema's output fields and the target's allocation: a field listed with effect X exists once X
+// (and what X needs) is on, none listed with an effect exists when every effect is off, and the
+// fields listed with none always exist.
 TEST(SceneSchema, OutputFieldsExistExactlyWithTheirEffect) {
   using Vec = sph::Vec<2>;
   auto target_with = [](std::string_view effect, sph::ViscositySwitch viscosity_switch) {
@@ -108,8 +109,8 @@ TEST(SceneSchema, OutputFieldsExistExactlyWithTheirEffect) {
   };
   auto allocated = [](const sph::Target<2>& t, std::string_view field) {
     bool has = false;
-    t.particles().for_each_field([&](const char* name, const char*, const auto& a) {
-      if (field == name) has = !a.empty();
+    t.particles().for_each_field([&](const sph::FieldInfo& f, const auto& a) {
+      if (field == f.name) has = !a.empty();
     });
     return has;
   };

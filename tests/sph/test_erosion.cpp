@@ -159,8 +159,8 @@ TEST(Particles, KeepOnlyCompactsEveryAllocatedFieldInOrder) {
     EXPECT_EQ(p.deviatoric_stress[k], before.deviatoric_stress[i]);
     ++k;
   }
-  p.for_each_field([&](const char* name, const char*, const auto& field) {
-    EXPECT_TRUE(field.empty() || field.size() == p.size()) << name;
+  p.for_each_field([&](const FieldInfo& f, const auto& field) {
+    EXPECT_TRUE(field.empty() || field.size() == p.size()) << f.name;
   });
   EXPECT_TRUE(p.temperature.empty());
   EXPECT_THROW(p.keep_only(std::vector<bool>(3, true)), std::invalid_argument);

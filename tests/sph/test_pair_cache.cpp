@@ -48,7 +48,8 @@ Target<D> compressed_sheared_block(const Terms& t, bool cache) {
 template <int D>
 std::vector<std::pair<std::string, std::vector<char>>> field_bytes(const Particles<D>& p) {
   std::vector<std::pair<std::string, std::vector<char>>> out;
-  p.for_each_field([&](const char* name, const char*, const auto& field) {
+  p.for_each_field([&](const FieldInfo& f, const auto& field) {
+    const char* name = f.name;
     const char* data = reinterpret_cast<const char*>(field.data());
     const std::size_t bytes = field.size() * sizeof(typename std::decay_t<decltype(field)>::value_type);
     out.emplace_back(name, std::vector<char>(data, data + bytes));
