@@ -105,4 +105,18 @@ class ByteReader {
   std::size_t at_ = 0;
 };
 
+// A struct with a static for_each_field(s, f) that calls f(name, member) for each member, in order:
+// written and read member by member, so no padding byte is stored and a member added to the list
+// is saved with it (LoopState, the sequence's clock and rows).
+template <class S>
+void write_members(ByteWriter& out, const S& s) {
+  S::for_each_field(s, [&](const char*, const auto& v) { out.value(v); });
+}
+template <class S>
+S read_members(ByteReader& in) {
+  S s;
+  S::for_each_field(s, [&](const char*, auto& v) { v = in.value<std::remove_cvref_t<decltype(v)>>(); });
+  return s;
+}
+
 }  // namespace grit::bytes

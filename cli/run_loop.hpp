@@ -19,7 +19,7 @@
 
 namespace grit::cli {
 
-// What the loop must carry over a restart, besides the world (raw bytes in checkpoints).
+// What the loop must carry over a restart, besides the world (member by member in checkpoints).
 struct LoopState {
   std::uint64_t scene_hash = 0;
   double next_frame_time = 0.0;  // s of world time
@@ -44,14 +44,8 @@ struct LoopState {
     f("extra_frame", s.extra_frame);
     f("extra_sample", s.extra_sample);
   }
-  void write(bytes::ByteWriter& out) const {
-    for_each_field(*this, [&](const char*, const auto& v) { out.value(v); });
-  }
-  static LoopState read(bytes::ByteReader& in) {
-    LoopState s;
-    for_each_field(s, [&](const char*, auto& v) { v = in.value<std::remove_cvref_t<decltype(v)>>(); });
-    return s;
-  }
+  void write(bytes::ByteWriter& out) const { bytes::write_members(out, *this); }
+  static LoopState read(bytes::ByteReader& in) { return bytes::read_members<LoopState>(in); }
 };
 
 // What grit run and a sequence share at their start and end (one driver's pieces): the exit codes,

@@ -28,22 +28,9 @@ namespace grit::cli {
 
 namespace {
 
-constexpr std::uint64_t sequence_magic = 0x3351455354495247ull;  // "GRITSEQ3" (LoopState by its field list)
+constexpr std::uint64_t sequence_magic = 0x3451455354495247ull;  // "GRITSEQ4" (clock, rows and LoopState by their field lists)
+constexpr std::uint64_t sequence_magic_v3 = 0x3351455354495247ull;  // "GRITSEQ3": clock and rows as raw struct bytes
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-
-// The sequence's own progress, carried by checkpoints as raw bytes.
-struct SequenceClock {
-  std::int64_t impact = 0;   // the impact in progress, from 0; the impact count once complete
-  double time = 0.0;         // s, the sequence's clock at that impact's launch
-  std::int64_t steps = 0;    // steps of the impacts before it
-  double initial_mass = 0.0;  // kg (kg/m in 2D), of the undeformed target
-  std::int64_t initial_particles = 0;
-  double eroded_mass = 0.0;  // detached and removed in the impacts ended
-  std::int64_t eroded_particles = 0;
-  double plastic_work = 0.0;         // J (J/m), dissipated in the impacts ended
-  double launch_y = 0.0, surface_y = 0.0;  // m, of the impact in progress (launch.hpp)
-  double launch_plastic_work = 0.0;  // J (J/m), the target's sum m w_p at that launch
-};
 
 template <int D>
 class SequenceRun {
@@ -129,8 +116,9 @@ class SequenceRun {
     bytes::ByteWriter out;
     out.value(sequence_magic);
     out.value(sc_.hash);
-    out.value(clock_);
-    out.array(rows_);
+    bytes::write_members(out, clock_);
+    out.value<std::uint64_t>(rows_.size());
+    for (const SequenceRow& row : rows_) bytes::write_members(out, row);
     out.value<std::uint64_t>(profiles_.rows.size());
     for (const auto& row : profiles_.rows) out.array(row);
     out.value<std::uint8_t>(complete ? 1 : 0);
@@ -149,7 +137,11 @@ class SequenceRun {
     const std::string origin = file.string();
     const std::vector<std::byte> bytes = output::read_checkpoint(file);
     bytes::ByteReader in({reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()});
-    if (in.value<std::uint64_t>() != sequence_magic)
+    const auto magic = in.value<std::uint64_t>();
+    if (magic == sequence_magic_v3)
+      throw std::runtime_error(origin + ": a sequence checkpoint of an older grit (format 3, rows as raw bytes): "
+                                        "rerun the sequence from the start");
+    if (magic != sequence_magic)
       throw std::runtime_error(origin + ": not a checkpoint of a grit sequence (this scene has [sequence])");
     const auto hash = in.value<std::uint64_t>();
     if (hash != sc_.hash) {
@@ -158,8 +150,13 @@ class SequenceRun {
       throw std::runtime_error(origin + ": written for another scene (hash " + text + ", this scene " + sc_.hash_hex() +
                                ")");
     }
-    clock_ = in.value<SequenceClock>();
-    in.array(rows_);
+    clock_ = bytes::read_members<SequenceClock>(in);
+    const auto row_count = in.value<std::uint64_t>();
+    if (row_count > seq_.impacts.size())
+      throw std::runtime_error(origin + ": the sequence's state is damaged (" + std::to_string(row_count) +
+                               " impacts measured of " + std::to_string(seq_.impacts.size()) + ")");
+    rows_.clear();
+    for (std::uint64_t k = 0; k < row_count; ++k) rows_.push_back(bytes::read_members<SequenceRow>(in));
     const auto profile_count = in.value<std::uint64_t>();
     profiles_.rows.assign(profile_count, {});
     for (auto& row : profiles_.rows) in.array(row);

@@ -12,7 +12,7 @@
 
 namespace grit::cli {
 
-// One impact, as measured when it ended. Trivially copyable: checkpoints store rows as bytes.
+// One impact, as measured when it ended; checkpoints store it member by member (for_each_field).
 struct SequenceRow {
   std::int64_t impact = 0;  // 1, 2, ...
   double x = 0.0, z = 0.0;  // m, the centre of mass at launch
@@ -37,6 +37,70 @@ struct SequenceRow {
   double simulated_time = 0.0;  // s, of this impact
   double end_time = 0.0;        // s, on the sequence's clock
   double wall_time = 0.0;       // s
+
+  template <class Row, class F>
+  static void for_each_field(Row& r, F&& f) {
+    f("impact", r.impact);
+    f("x", r.x);
+    f("z", r.z);
+    f("theta_deg", r.theta_deg);
+    f("orientation", r.orientation);
+    f("speed", r.speed);
+    f("impact_angle_deg", r.impact_angle_deg);
+    f("launch_y", r.launch_y);
+    f("surface_y", r.surface_y);
+    f("rebound_velocity", r.rebound_velocity);
+    f("angular_velocity", r.angular_velocity);
+    f("rebound_speed", r.rebound_speed);
+    f("rebound_angle_deg", r.rebound_angle_deg);
+    f("restitution", r.restitution);
+    f("crater_depth", r.crater_depth);
+    f("crater_length", r.crater_length);
+    f("crater_lip_height", r.crater_lip_height);
+    f("crater_area", r.crater_area);
+    f("eroded_mass", r.eroded_mass);
+    f("eroded_particles", r.eroded_particles);
+    f("cumulative_eroded_mass", r.cumulative_eroded_mass);
+    f("cumulative_eroded_particles", r.cumulative_eroded_particles);
+    f("target_mass", r.target_mass);
+    f("target_particles", r.target_particles);
+    f("plastic_work", r.plastic_work);
+    f("max_plastic_strain", r.max_plastic_strain);
+    f("end_code", r.end_code);
+    f("steps", r.steps);
+    f("simulated_time", r.simulated_time);
+    f("end_time", r.end_time);
+    f("wall_time", r.wall_time);
+  }
+};
+
+// The sequence's own progress, which its checkpoints carry (member by member, for_each_field).
+struct SequenceClock {
+  std::int64_t impact = 0;    // the impact in progress, from 0; the impact count once complete
+  double time = 0.0;          // s, the sequence's clock at that impact's launch
+  std::int64_t steps = 0;     // steps of the impacts before it
+  double initial_mass = 0.0;  // kg (kg/m in 2D), of the undeformed target
+  std::int64_t initial_particles = 0;
+  double eroded_mass = 0.0;  // detached and removed in the impacts ended
+  std::int64_t eroded_particles = 0;
+  double plastic_work = 0.0;               // J (J/m), dissipated in the impacts ended
+  double launch_y = 0.0, surface_y = 0.0;  // m, of the impact in progress (launch.hpp)
+  double launch_plastic_work = 0.0;        // J (J/m), the target's sum m w_p at that launch
+
+  template <class Clock, class F>
+  static void for_each_field(Clock& c, F&& f) {
+    f("impact", c.impact);
+    f("time", c.time);
+    f("steps", c.steps);
+    f("initial_mass", c.initial_mass);
+    f("initial_particles", c.initial_particles);
+    f("eroded_mass", c.eroded_mass);
+    f("eroded_particles", c.eroded_particles);
+    f("plastic_work", c.plastic_work);
+    f("launch_y", c.launch_y);
+    f("surface_y", c.surface_y);
+    f("launch_plastic_work", c.launch_plastic_work);
+  }
 };
 
 

@@ -1,5 +1,6 @@
 // The structs a checkpoint carries are written through their field lists (cli/run_loop.hpp
-// LoopState::for_each_field, coupling::EnergyBudget::lines): every member survives a round trip,
+// LoopState::for_each_field, coupling::EnergyBudget::lines, the sequence's SequenceClock and
+// SequenceRow): every member survives a round trip,
 // and the bytes are exactly the members' own, no padding. A member left out of its list fails the
 // size checks.
 #include <gtest/gtest.h>
@@ -7,6 +8,7 @@
 #include <cstddef>
 
 #include "cli/run_loop.hpp"
+#include "cli/sequence/table.hpp"
 
 using namespace grit;
 
@@ -61,4 +63,51 @@ TEST(StateFields, EnergyBudgetRoundTripsLineByLine) {
   for (const auto& l : coupling::EnergyBudget::lines) EXPECT_EQ(r.*l.value, b.*l.value) << l.name;
   EXPECT_EQ(r.initial_total, b.initial_total);
   for (const auto& l : sph::TargetEnergy::lines) EXPECT_EQ(r.target.*l.value, b.target.*l.value) << l.name;
+}
+
+namespace {
+
+// Gives every member listed by S::for_each_field a distinct value (each element of an array its own),
+// writes and reads s member by member, and checks that the bytes are the members' own and that each
+// member came back. Returns the listed members' total size.
+template <class S>
+std::size_t round_trip_members(std::size_t expected_members) {
+  S s;
+  double next = 0.5;
+  std::size_t members = 0, listed = 0;
+  S::for_each_field(s, [&](const char*, auto& v) {
+    using T = std::remove_cvref_t<decltype(v)>;
+    if constexpr (std::is_arithmetic_v<T>) {
+      v = static_cast<T>(next += 1.0);
+    } else {
+      for (auto& x : v) x = (next += 1.0);
+    }
+    members += sizeof(v), ++listed;
+  });
+  EXPECT_EQ(listed, expected_members);
+  bytes::ByteWriter out;
+  bytes::write_members(out, s);
+  EXPECT_EQ(out.bytes().size(), members) << "only the members' bytes, no padding";
+  bytes::ByteReader in(out.bytes());
+  S r = bytes::read_members<S>(in);
+  EXPECT_TRUE(in.done());
+  bytes::ByteWriter again;
+  bytes::write_members(again, r);
+  EXPECT_EQ(again.bytes(), out.bytes()) << "every member back";
+  return members;
+}
+
+}  // namespace
+
+// Their members and padding: a member added to either changes these and must join its field list.
+static_assert(sizeof(cli::SequenceClock) == 88, "SequenceClock changed: add the new member to its for_each_field");
+static_assert(sizeof(cli::SequenceRow) == 304, "SequenceRow changed: add the new member to its for_each_field");
+
+TEST(StateFields, SequenceClockRoundTripsMemberByMember) {
+  EXPECT_EQ(round_trip_members<cli::SequenceClock>(11), sizeof(cli::SequenceClock));
+}
+
+TEST(StateFields, SequenceRowRoundTripsMemberByMember) {
+  // 4 bytes of padding after end_code (int32) are not stored.
+  EXPECT_EQ(round_trip_members<cli::SequenceRow>(31), sizeof(cli::SequenceRow) - 4);
 }
