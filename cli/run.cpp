@@ -5,13 +5,13 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <iostream>
 #include <limits>
 #include <numbers>
 
 #include "cli/output/checkpoint.hpp"
 #include "cli/output/recorder.hpp"
+#include "cli/run_end.hpp"
 #include "cli/run_loop.hpp"
 #include "cli/scene/scene.hpp"
 #include "cli/scene/world_builder.hpp"
@@ -41,9 +41,7 @@ template <int D>
 RunResult run_dimension(const scene::Scene& sc, const RunOptions& o, bool quiet) {
   const std::unique_ptr<coupling::World<D>> built = scene::build_world<D>(sc);
   coupling::World<D>& world = *built;
-  const sph::Array<sph::Vec<D>> original = world.target().particles().position;
-  std::vector<Eigen::Vector3d> initial_velocity;
-  for (const auto& s : sc.impactors) initial_velocity.push_back(s.velocity);
+  const OriginalLattice<D> original(world.target().particles());
 
   LoopState loop;
   loop.scene_hash = sc.hash;
@@ -54,9 +52,7 @@ RunResult run_dimension(const scene::Scene& sc, const RunOptions& o, bool quiet)
     if (in.value<std::uint64_t>() != checkpoint_magic)
       throw std::runtime_error(o.restart->string() + ": not a grit run checkpoint");
     const LoopState saved = LoopState::read(in);
-    if (saved.scene_hash != sc.hash)
-      throw std::runtime_error(o.restart->string() + ": written for another scene (hash " +
-                               std::to_string(saved.scene_hash) + ", this scene " + sc.hash_hex() + ")");
+    check_scene_hash(o.restart->string(), saved.scene_hash, sc);
     std::vector<std::uint8_t> state;
     in.array(state);
     world.restore_state(state);
@@ -80,35 +76,22 @@ RunResult run_dimension(const scene::Scene& sc, const RunOptions& o, bool quiet)
       output::write_checkpoint(checkpoint_path, checkpoint_payload(loop, world.save_state()));
     });
   }
-  const std::string end_reason(name_of(end.end_reason));
-  const std::string& failure = end.failure;
-  const long last_checkpoint_step = end.last_checkpoint_step;
   progress.finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   rec.close();
 
-  const sph::Erosion erosion = erosion_of(world.target().particles(), sc);
-  const sph::CraterProfile crater =
-      sph::crater_profile(world.target().particles(), erosion.attached, original, sc.target.resolution);
-  const Summary summary = summarise(sc, world, initial_velocity, erosion, crater, wall, end_reason, failure);
-  write_summary(o.out / "summary.json", summary);
-  if (!quiet) print_summary(std::cout, summary);
-  if (!failure.empty()) {
-    std::cerr << "grit: the run stopped at t = " << world.time() << " s, step " << world.steps() << ": " << failure
-              << "\n  every frame written so far, and the state reached, are in " << (o.out / "result.h5").string()
-              << "\n  last good checkpoint: "
-              << (last_checkpoint_step >= 0 ? checkpoint_path.string() + " (step " + std::to_string(last_checkpoint_step) + ")"
-                                           : std::string("none written yet (output.checkpoint_every_seconds, "
-                                                         "output.checkpoint_every_steps)"))
-              << "\n";
-    return {kExitFailed, summary};
-  }
-  if (end.end_reason == EndReason::interrupted) {
-    std::cerr << "grit: interrupted at step " << world.steps() << "; continue with --restart " << checkpoint_path.string()
-              << "\n";
-    return {kExitInterrupted, summary};
-  }
-  return {0, summary};
+  const Measurement m = measure_end(sc, world, original, wall, end);
+  write_summary(o.out / "summary.json", m.summary);
+  if (!quiet) print_summary(std::cout, m.summary);
+  const EndPlace place{"the run",
+                    world.time(),
+                    "",
+                    world.steps(),
+                    o.out / "result.h5",
+                    "",
+                    checkpoint_path,
+                    end.last_checkpoint_step >= 0 ? "step " + std::to_string(end.last_checkpoint_step) : ""};
+  return {report_end(std::cerr, end, place), m.summary};
 }
 
 }  // namespace

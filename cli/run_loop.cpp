@@ -291,21 +291,4 @@ template LoopEnd step_until_end<2>(coupling::World<2>&, const scene::Scene&, Loo
 template LoopEnd step_until_end<3>(coupling::World<3>&, const scene::Scene&, LoopState&, output::Recorder&,
                                    const Timeline&, Progress&, bool, const std::function<void()>&);
 
-void write_run_attributes(output::Recorder& rec, const scene::Scene& sc) {
-  rec.set_attribute("grit_version", GRIT_VERSION);
-  rec.set_attribute("scene", sc.file.string());
-  rec.set_attribute("scene_hash", sc.hash_hex());
-  rec.set_attribute("rigid_backend", sc.rigid_backend);
-  const std::vector<std::string> active = sc.target.model.effects.active();
-  rec.set_attribute("active_effects", std::span<const std::string>(active));
-  rec.set_attribute("particle_spacing", sc.target.resolution);
-}
-
-template <int D>
-sph::Erosion erosion_of(const sph::Particles<D>& p, const scene::Scene& sc) {
-  return sph::find_erosion(p, sph::kErosionLinkSpacings * sc.target.resolution, sc.target.body_particles);
-}
-template sph::Erosion erosion_of<2>(const sph::Particles<2>&, const scene::Scene&);
-template sph::Erosion erosion_of<3>(const sph::Particles<3>&, const scene::Scene&);
-
 }  // namespace grit::cli

@@ -48,19 +48,6 @@ struct LoopState {
   static LoopState read(bytes::ByteReader& in) { return bytes::read_members<LoopState>(in); }
 };
 
-// What grit run and a sequence share at their start and end (one driver's pieces): the exit codes,
-// the result's metadata, and the final measurement of what the target lost.
-inline constexpr int kExitFailed = 2;         // the run stopped with an error (diagnosis on stderr)
-inline constexpr int kExitInterrupted = 130;  // Ctrl-C or SIGTERM: continue with --restart
-
-// result.h5's attributes: grit's version, the scene, its hash, the rigid backend, the effects, dx.
-void write_run_attributes(output::Recorder& rec, const scene::Scene& sc);
-
-// The particles that left the target: not linked, within kErosionLinkSpacings dx, to a body's
-// largest cluster (sph/erosion.hpp).
-template <int D>
-sph::Erosion erosion_of(const sph::Particles<D>& p, const scene::Scene& sc);
-
 // Where a world's clock starts in the output: frames and samples are written at `time` + world
 // time and `steps` + world steps, so that a sequence's impacts follow one another in one result.
 struct Timeline {

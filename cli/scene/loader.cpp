@@ -3,6 +3,8 @@
 // shapes, placement), and hash the normalised model.
 #include "cli/scene/loader_impl.hpp"
 
+#include "bytes/fnv1a.hpp"
+
 
 namespace grit::scene {
 
@@ -22,11 +24,7 @@ bool Scene::has_effect(std::string_view canonical_name) const {
   return std::find(effects.begin(), effects.end(), canonical_name) != effects.end();
 }
 
-std::string Scene::hash_hex() const {
-  char text[17];
-  std::snprintf(text, sizeof(text), "%016llx", static_cast<unsigned long long>(hash));
-  return text;
-}
+std::string Scene::hash_hex() const { return bytes::hex64(hash); }
 
 bool TargetSpec::contains(const Eigen::Vector3d& x) const {
   if (bodies.empty()) {

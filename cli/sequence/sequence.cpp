@@ -10,10 +10,10 @@
 #include <limits>
 #include <map>
 #include <memory>
-#include <cstdio>
 
 #include "cli/output/checkpoint.hpp"
 #include "cli/output/recorder.hpp"
+#include "cli/run_end.hpp"
 #include "cli/run_loop.hpp"
 #include "cli/scene/target_builder.hpp"
 #include "cli/scene/world_builder.hpp"
@@ -38,11 +38,11 @@ class SequenceRun {
   SequenceRun(const scene::Scene& sc, const RunOptions& o, bool quiet)
       : sc_(sc), o_(o), quiet_(quiet), seq_(*sc.sequence), dx_(sc.target.resolution),
         checkpoint_path_(o.out / "checkpoint.grit") {
-    // The undeformed lattice, by particle id: the crater's reference.
+    // The undeformed lattice: the crater's reference.
     sph::Particles<D> initial = scene::build_target_particles<D>(sc);
-    original_by_id_.resize(initial.size());
-    for (std::size_t i = 0; i < initial.size(); ++i) original_by_id_[initial.id[i]] = initial.position[i];
-    const sph::CraterProfile flat = crater_of(initial, std::vector<bool>(initial.size(), true));
+    original_ = OriginalLattice<D>(initial);
+    const sph::CraterProfile flat =
+        sph::crater_profile(initial, std::vector<bool>(initial.size(), true), original_.of(initial), dx_);
     profiles_.x_min = flat.x_min;
     profiles_.bin_width = flat.bin_width;
     profiles_.original_surface = flat.original_surface;
@@ -59,12 +59,6 @@ class SequenceRun {
   RunResult run();
 
  private:
-  sph::CraterProfile crater_of(const sph::Particles<D>& p, const std::vector<bool>& attached) const {
-    sph::Array<sph::Vec<D>> original(p.size());
-    for (std::size_t i = 0; i < p.size(); ++i) original[i] = original_by_id_[p.id[i]];
-    return sph::crater_profile(p, attached, original, dx_);
-  }
-
   // The profile on the bins of the undeformed target (they shift if an edge column was eroded).
   std::vector<double> on_original_bins(const sph::CraterProfile& c) const {
     std::vector<double> row(profiles_.rows.front().size(), nan);
@@ -143,13 +137,7 @@ class SequenceRun {
                                         "rerun the sequence from the start");
     if (magic != sequence_magic)
       throw std::runtime_error(origin + ": not a checkpoint of a grit sequence (this scene has [sequence])");
-    const auto hash = in.value<std::uint64_t>();
-    if (hash != sc_.hash) {
-      char text[17];
-      std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash));
-      throw std::runtime_error(origin + ": written for another scene (hash " + text + ", this scene " + sc_.hash_hex() +
-                               ")");
-    }
+    check_scene_hash(origin, in.value<std::uint64_t>(), sc_);
     clock_ = bytes::read_members<SequenceClock>(in);
     const auto row_count = in.value<std::uint64_t>();
     if (row_count > seq_.impacts.size())
@@ -231,11 +219,12 @@ class SequenceRun {
     return r;
   }
 
-  Summary impact_summary(const sph::Erosion& erosion, const sph::CraterProfile& crater, double wall,
-                         const LoopEnd& end) const {
+  // The impact in progress's world measured as grit run measures its own: the scene with the
+  // impactor as this impact launched it.
+  Measurement measure_impact(double wall, const LoopEnd& end) const {
     scene::Scene one = sc_;
     one.impactors = {spec_};
-    return summarise(one, *world_, {spec_.velocity}, erosion, crater, wall, std::string(name_of(end.end_reason)), end.failure);
+    return measure_end(one, *world_, original_, wall, end);
   }
 
   void add_stage_seconds() {
@@ -248,7 +237,7 @@ class SequenceRun {
   const scene::SequenceSpec& seq_;
   double dx_;
   std::filesystem::path checkpoint_path_;
-  sph::Array<sph::Vec<D>> original_by_id_;
+  OriginalLattice<D> original_;
   SequenceClock clock_;
   std::vector<SequenceRow> rows_;
   SurfaceProfiles profiles_;
@@ -296,13 +285,11 @@ RunResult SequenceRun<D>::run() {
         break;
       }
       // The impact has ended (or failed): measure it, then carry the target over.
-      const sph::Particles<D>& p = world_->target().particles();
-      const sph::Erosion erosion = erosion_of(p, sc_);
-      const sph::CraterProfile crater = crater_of(p, erosion.attached);
-      last_ = impact_summary(erosion, crater, wall, end);
-      SequenceRow row = measure(last_, erosion, end, wall);
-      sph::Particles<D> carried = p;
-      const Carried c = carry_over<D>(carried, erosion.attached, {seq_.cool_between_impacts, sc_.target.initial_temperature});
+      const Measurement m = measure_impact(wall, end);
+      last_ = m.summary;
+      SequenceRow row = measure(last_, m.erosion, end, wall);
+      sph::Particles<D> carried = world_->target().particles();
+      const Carried c = carry_over<D>(carried, m.erosion.attached, {seq_.cool_between_impacts, sc_.target.initial_temperature});
       clock_.eroded_mass += c.removed_mass;
       clock_.eroded_particles += static_cast<std::int64_t>(c.removed);
       clock_.plastic_work += row.plastic_work;
@@ -313,7 +300,7 @@ RunResult SequenceRun<D>::run() {
       row.target_mass = sph::total_mass(carried, scratch_);
       row.target_particles = static_cast<std::int64_t>(carried.size());
       rows_.push_back(row);
-      profiles_.rows.push_back(on_original_bins(crater));
+      profiles_.rows.push_back(on_original_bins(m.crater));
       write_table();
       final_particles_ = carried.size();
       final_mass_ = row.target_mass;
@@ -341,10 +328,10 @@ RunResult SequenceRun<D>::run() {
   if (inside) {
     // Stopped inside an impact: what it has detached so far counts, nothing is removed yet.
     const sph::Particles<D>& p = world_->target().particles();
-    const sph::Erosion erosion = erosion_of(p, sc_);
-    s = impact_summary(erosion, crater_of(p, erosion.attached), wall, end);
-    t.eroded_mass += erosion.eroded_mass;
-    t.eroded_particles += erosion.eroded_particles;
+    const Measurement m = measure_impact(wall, end);
+    s = m.summary;
+    t.eroded_mass += m.erosion.eroded_mass;
+    t.eroded_particles += m.erosion.eroded_particles;
     t.target_particles = p.size();
     t.target_mass = sph::total_mass(p, scratch_);
     t.plastic_work = clock_.plastic_work + world_->energy().plastic_work - clock_.launch_plastic_work;
@@ -372,21 +359,16 @@ RunResult SequenceRun<D>::run() {
   s.sequence = t;
   write_summary(o_.out / "summary.json", s);
   if (!quiet_) print_summary(std::cout, s);
-  if (!end.failure.empty()) {
-    std::cerr << "grit: impact " << clock_.impact + 1 << " of the sequence stopped at t = " << world_->time()
-              << " s after its launch, step " << world_->steps() << ": " << end.failure << "\n  every frame written so far, "
-              << "and the state reached, are in " << (o_.out / "result.h5").string() << "; the impacts before it are in "
-              << (o_.out / "sequence.csv").string() << "\n  last good checkpoint: " << checkpoint_path_.string()
-              << " (written at the launch of an impact, and every output.checkpoint_every_seconds of wall time or "
-                 "output.checkpoint_every_steps steps)\n";
-    return {kExitFailed, s};
-  }
-  if (inside) {
-    std::cerr << "grit: interrupted in impact " << clock_.impact + 1 << " of " << impacts << ", step "
-              << world_->steps() << "; continue with --restart " << checkpoint_path_.string() << "\n";
-    return {kExitInterrupted, s};
-  }
-  return {0, s};
+  const EndPlace place{"impact " + std::to_string(clock_.impact + 1) + " of " + std::to_string(impacts) + " of the sequence",
+                       world_->time(),
+                       " after its launch",
+                       world_->steps(),
+                       o_.out / "result.h5",
+                       "; the impacts before it are in " + (o_.out / "sequence.csv").string(),
+                       checkpoint_path_,
+                       "written at the launch of an impact, and every output.checkpoint_every_seconds of wall time "
+                       "or output.checkpoint_every_steps steps"};
+  return {report_end(std::cerr, end, place), s};
 }
 
 }  // namespace
