@@ -28,15 +28,6 @@ namespace {
 
 constexpr std::uint64_t checkpoint_magic = 0x33504b4354495247ull;  // "GRITCKP3" (LoopState by its field list)
 
-std::vector<std::byte> checkpoint_payload(const LoopState& loop, const std::vector<std::uint8_t>& world) {
-  bytes::ByteWriter out;
-  out.value(checkpoint_magic);
-  loop.write(out);
-  out.array(world);
-  const auto& b = out.bytes();
-  return {reinterpret_cast<const std::byte*>(b.data()), reinterpret_cast<const std::byte*>(b.data()) + b.size()};
-}
-
 template <int D>
 RunResult run_dimension(const scene::Scene& sc, const RunOptions& o, bool quiet) {
   const std::unique_ptr<coupling::World<D>> built = scene::build_world<D>(sc);
@@ -51,12 +42,7 @@ RunResult run_dimension(const scene::Scene& sc, const RunOptions& o, bool quiet)
     bytes::ByteReader in({reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()});
     if (in.value<std::uint64_t>() != checkpoint_magic)
       throw std::runtime_error(o.restart->string() + ": not a grit run checkpoint");
-    const LoopState saved = LoopState::read(in);
-    check_scene_hash(o.restart->string(), saved.scene_hash, sc);
-    std::vector<std::uint8_t> state;
-    in.array(state);
-    world.restore_state(state);
-    loop = saved;
+    loop = read_loop_and_world(in, world, o.restart->string(), sc);
   }
   output::Recorder rec = o.restart ? output::Recorder::resume(o.out, D, {world.time(), !loop.extra_frame, !loop.extra_sample})
                                    : output::Recorder::create(o.out, D);
@@ -73,7 +59,10 @@ RunResult run_dimension(const scene::Scene& sc, const RunOptions& o, bool quiet)
   {
     const StopOnSignal stop;
     end = step_until_end(world, sc, loop, rec, at, progress, true, [&] {
-      output::write_checkpoint(checkpoint_path, checkpoint_payload(loop, world.save_state()));
+      bytes::ByteWriter out;
+      out.value(checkpoint_magic);
+      write_loop_and_world(out, loop, world);
+      write_checkpoint_file(checkpoint_path, out);
     });
   }
   progress.finish();

@@ -1,6 +1,7 @@
 #include "cli/run_end.hpp"
 
 #include "bytes/fnv1a.hpp"
+#include "cli/output/checkpoint.hpp"
 
 #include <algorithm>
 #include <limits>
@@ -22,6 +23,27 @@ void check_scene_hash(const std::string& origin, std::uint64_t stored, const sce
   if (stored == sc.hash) return;
   throw std::runtime_error(origin + ": written for another scene (hash " + bytes::hex64(stored) + ", this scene " +
                            sc.hash_hex() + ")");
+}
+
+template <int D>
+void write_loop_and_world(bytes::ByteWriter& out, const LoopState& loop, const coupling::World<D>& world) {
+  loop.write(out);
+  out.array(world.save_state());
+}
+
+template <int D>
+LoopState read_loop_and_world(bytes::ByteReader& in, coupling::World<D>& world, const std::string& origin,
+                              const scene::Scene& sc) {
+  const LoopState loop = LoopState::read(in);
+  check_scene_hash(origin, loop.scene_hash, sc);
+  std::vector<std::uint8_t> state;
+  in.array(state);
+  world.restore_state(state);
+  return loop;
+}
+
+void write_checkpoint_file(const std::filesystem::path& path, const bytes::ByteWriter& payload) {
+  output::write_checkpoint(path, std::as_bytes(std::span(payload.bytes())));
 }
 
 template <int D>
@@ -81,6 +103,12 @@ int report_end(std::ostream& err, const LoopEnd& end, const EndPlace& at) {
   return 0;
 }
 
+template void write_loop_and_world<2>(bytes::ByteWriter&, const LoopState&, const coupling::World<2>&);
+template void write_loop_and_world<3>(bytes::ByteWriter&, const LoopState&, const coupling::World<3>&);
+template LoopState read_loop_and_world<2>(bytes::ByteReader&, coupling::World<2>&, const std::string&,
+                                          const scene::Scene&);
+template LoopState read_loop_and_world<3>(bytes::ByteReader&, coupling::World<3>&, const std::string&,
+                                          const scene::Scene&);
 template sph::Erosion erosion_of<2>(const sph::Particles<2>&, const scene::Scene&);
 template sph::Erosion erosion_of<3>(const sph::Particles<3>&, const scene::Scene&);
 template class OriginalLattice<2>;

@@ -24,6 +24,16 @@ void write_run_attributes(output::Recorder& rec, const scene::Scene& sc);
 // A checkpoint's scene hash must be this scene's (std::runtime_error naming both, from `origin`).
 void check_scene_hash(const std::string& origin, std::uint64_t stored, const scene::Scene& sc);
 
+// The part of a checkpoint that grit run and a sequence both carry: the loop's state, then the
+// world's. Read back into a world made from the same scene (its hash checked); returns the loop's.
+template <int D>
+void write_loop_and_world(bytes::ByteWriter& out, const LoopState& loop, const coupling::World<D>& world);
+template <int D>
+LoopState read_loop_and_world(bytes::ByteReader& in, coupling::World<D>& world, const std::string& origin,
+                              const scene::Scene& sc);
+// The checkpoint file of a payload (output::write_checkpoint: atomic, with its checksum).
+void write_checkpoint_file(const std::filesystem::path& path, const bytes::ByteWriter& payload);
+
 // The particles that left the target: not linked, within kErosionLinkSpacings dx, to a body's
 // largest cluster (sph/erosion.hpp).
 template <int D>

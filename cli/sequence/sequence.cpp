@@ -106,7 +106,7 @@ class SequenceRun {
     world_ = scene::build_world<D>(sc_, std::move(particles), std::span<const scene::ImpactorSpec>(&spec_, 1));
   }
 
-  std::vector<std::byte> payload(bool complete) const {
+  void save(bool complete) const {
     bytes::ByteWriter out;
     out.value(sequence_magic);
     out.value(sc_.hash);
@@ -118,14 +118,10 @@ class SequenceRun {
     out.value<std::uint8_t>(complete ? 1 : 0);
     if (!complete) {
       sph::write_fields(out, launch_particles_);
-      loop_.write(out);
-      out.array(world_->save_state());
+      write_loop_and_world(out, loop_, *world_);
     }
-    const auto& b = out.bytes();
-    return {reinterpret_cast<const std::byte*>(b.data()), reinterpret_cast<const std::byte*>(b.data()) + b.size()};
+    write_checkpoint_file(checkpoint_path_, out);
   }
-
-  void save(bool complete) const { output::write_checkpoint(checkpoint_path_, payload(complete)); }
 
   void restore(const std::filesystem::path& file) {
     const std::string origin = file.string();
@@ -158,12 +154,9 @@ class SequenceRun {
                                " of " + std::to_string(seq_.impacts.size()) + ")");
     launch_particles_ = {};
     sph::read_fields(in, launch_particles_, origin);
-    loop_ = LoopState::read(in);
-    std::vector<std::uint8_t> state;
-    in.array(state);
-    if (!in.done()) throw std::runtime_error(origin + ": trailing bytes after the sequence's state");
     build(static_cast<std::size_t>(clock_.impact), launch_particles_);
-    world_->restore_state(state);
+    loop_ = read_loop_and_world(in, *world_, origin, sc_);
+    if (!in.done()) throw std::runtime_error(origin + ": trailing bytes after the sequence's state");
   }
 
   void write_table() const {
