@@ -5,6 +5,7 @@ target_compile_definitions(test_run PRIVATE GRIT_TEST_SCENE="${CMAKE_CURRENT_SOU
 grit_test(test_end_reason SOURCES test_end_reason.cpp LIBS grit_app)
 grit_test(test_state_fields SOURCES test_state_fields.cpp LIBS grit_app)
 grit_test(test_run_end SOURCES test_run_end.cpp LIBS grit_app)
+grit_test(test_summary_json SOURCES test_summary_json.cpp LIBS grit_app)
 
 # The verification cases (docs/verification-cases.md): coarse and quick, and at the shipped
 # resolution (minutes: ctest -L long).
