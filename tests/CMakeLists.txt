@@ -25,6 +25,7 @@ function(grit_coarse_and_full name)
   target_compile_definitions(${name}_full PRIVATE ${ARG_SWITCH}=1 ${ARG_DEFINES})
 endfunction()
 
+add_subdirectory(support)
 add_subdirectory(sph)
 add_subdirectory(rigid)
 add_subdirectory(coupling)

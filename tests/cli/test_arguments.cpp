@@ -11,7 +11,7 @@
 #include <string>
 #include <utility>
 
-#include "tests/output/python.hpp"
+#include "tests/support/python.hpp"
 
 namespace fs = std::filesystem;
 

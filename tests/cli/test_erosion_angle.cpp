@@ -11,7 +11,7 @@
 #include <sstream>
 #include <string>
 
-#include "tests/output/python.hpp"
+#include "tests/support/python.hpp"
 
 namespace {
 namespace fs = std::filesystem;

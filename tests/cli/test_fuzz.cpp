@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <string>
 
-#include "tests/output/python.hpp"
+#include "tests/support/python.hpp"
 
 TEST(SceneFuzzer, ShortDeterministicSetHasNoCrashHangOrSilentNonsense) {
   if (!std::filesystem::exists(grit::output::testing::system_python)) GTEST_SKIP() << "no " << grit::output::testing::system_python;

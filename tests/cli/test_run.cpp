@@ -13,7 +13,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/scene/scene.hpp"
-#include "tests/output/python.hpp"
+#include "tests/support/python.hpp"
 #include "tests/support/files.hpp"
 #include <unistd.h>
 

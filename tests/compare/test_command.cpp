@@ -14,8 +14,8 @@
 #include "cli/commands.hpp"
 #include "cli/compare/csv.hpp"
 #include "tests/compare/compare_test_helpers.hpp"
-#include "tests/output/python.hpp"
-#include "tests/output/temp_dir.hpp"
+#include "tests/support/python.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace grit::compare {
 namespace {

@@ -9,8 +9,8 @@
 #include "cli/compare/csv.hpp"
 #include "cli/compare/reference_table.hpp"
 #include "tests/compare/compare_test_helpers.hpp"
-#include "tests/output/python.hpp"
-#include "tests/output/temp_dir.hpp"
+#include "tests/support/python.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace grit::compare {
 namespace {

@@ -7,7 +7,7 @@
 #include "cli/compare/error.hpp"
 #include "cli/compare/run_summary.hpp"
 #include "tests/compare/compare_test_helpers.hpp"
-#include "tests/output/temp_dir.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace grit::compare {
 namespace {

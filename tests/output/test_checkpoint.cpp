@@ -12,7 +12,7 @@
 #include "cli/output/checkpoint.hpp"
 #include "bytes/fnv1a.hpp"
 #include "cli/output/error.hpp"
-#include "tests/output/temp_dir.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace grit::output {
 namespace {

@@ -9,8 +9,8 @@
 #include <sstream>
 
 #include "cli/output/json_writer.hpp"
-#include "tests/output/python.hpp"
-#include "tests/output/temp_dir.hpp"
+#include "tests/support/python.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace grit::output {
 namespace {

@@ -10,7 +10,7 @@
 #include "cli/output/error.hpp"
 #include "cli/output/json_reader.hpp"
 #include "cli/output/json_writer.hpp"
-#include "tests/output/temp_dir.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace grit::output {
 namespace {

@@ -10,9 +10,9 @@
 #include <thread>
 
 #include "cli/output/recorder.hpp"
-#include "tests/output/h5_read.hpp"
+#include "tests/support/h5_read.hpp"
 #include "tests/output/synthetic.hpp"
-#include "tests/output/temp_dir.hpp"
+#include "tests/support/temp_dir.hpp"
 #include "tests/output/xdmf_check.hpp"
 
 namespace grit::output {

@@ -6,8 +6,8 @@
 #include <fstream>
 
 #include "cli/output/recorder.hpp"
-#include "tests/output/python.hpp"
-#include "tests/output/temp_dir.hpp"
+#include "tests/support/python.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace grit::output {
 namespace {

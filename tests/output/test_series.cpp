@@ -6,9 +6,9 @@
 
 #include "cli/output/error.hpp"
 #include "cli/output/recorder.hpp"
-#include "tests/output/h5_read.hpp"
-#include "tests/output/python.hpp"
-#include "tests/output/temp_dir.hpp"
+#include "tests/support/h5_read.hpp"
+#include "tests/support/python.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace grit::output {
 namespace {

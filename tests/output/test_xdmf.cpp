@@ -7,9 +7,9 @@
 
 #include "cli/output/recorder.hpp"
 #include "cli/output/xdmf.hpp"
-#include "tests/output/h5_read.hpp"
+#include "tests/support/h5_read.hpp"
 #include "tests/output/synthetic.hpp"
-#include "tests/output/temp_dir.hpp"
+#include "tests/support/temp_dir.hpp"
 #include "tests/output/xdmf_check.hpp"
 #include "tests/output/xml.hpp"
 

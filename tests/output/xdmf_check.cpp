@@ -5,7 +5,7 @@
 #include <memory>
 #include <sstream>
 
-#include "tests/output/h5_read.hpp"
+#include "tests/support/h5_read.hpp"
 #include "tests/output/xml.hpp"
 
 namespace grit::output::testing {

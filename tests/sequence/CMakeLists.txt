@@ -10,15 +10,15 @@ target_compile_definitions(test_sequence_parts PRIVATE GRIT_SEQUENCE_SCENE="${sc
   GRIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 grit_test(test_sequence_run
-  SOURCES test_sequence_run.cpp ${PROJECT_SOURCE_DIR}/tests/output/h5_read.cpp
-  LIBS grit_app ${HDF5_C_LIBRARIES})
+  SOURCES test_sequence_run.cpp
+  LIBS grit_app grit_test_support)
 target_include_directories(test_sequence_run SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS})
 target_compile_definitions(test_sequence_run PRIVATE ${HDF5_C_DEFINITIONS} GRIT_SEQUENCE_SCENE="${scene}"
   GRIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The shipped case (about two minutes on one core).
 grit_test(test_sequence_case
-  SOURCES test_sequence_case.cpp ${PROJECT_SOURCE_DIR}/tests/output/h5_read.cpp
-  LIBS grit_app ${HDF5_C_LIBRARIES} LABELS long)
+  SOURCES test_sequence_case.cpp
+  LIBS grit_app grit_test_support LABELS long)
 target_include_directories(test_sequence_case SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS})
 target_compile_definitions(test_sequence_case PRIVATE ${HDF5_C_DEFINITIONS} GRIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

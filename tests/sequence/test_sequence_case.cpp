@@ -7,7 +7,7 @@
 #include <filesystem>
 
 #include "cli/commands.hpp"
-#include "tests/output/h5_read.hpp"
+#include "tests/support/h5_read.hpp"
 
 namespace grit::cli {
 namespace {

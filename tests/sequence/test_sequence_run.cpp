@@ -20,8 +20,8 @@
 #include "cli/commands.hpp"
 #include "cli/scene/scene.hpp"
 #include "cli/sequence/launch.hpp"
-#include "tests/output/h5_read.hpp"
-#include "tests/output/python.hpp"
+#include "tests/support/h5_read.hpp"
+#include "tests/support/python.hpp"
 #include "tests/support/files.hpp"
 
 namespace grit::cli {

@@ -19,8 +19,8 @@
 #include "cli/commands.hpp"
 #include "cli/summary.hpp"
 #include "cli/sweep/sweep.hpp"
-#include "tests/output/h5_read.hpp"
-#include "tests/output/python.hpp"
+#include "tests/support/h5_read.hpp"
+#include "tests/support/python.hpp"
 #include "tests/support/files.hpp"
 
 namespace grit::sweep {

@@ -16,7 +16,7 @@
 #include "cli/output/table_file.hpp"
 #include "cli/summary.hpp"
 #include "cli/sweep/table.hpp"
-#include "tests/output/h5_read.hpp"
+#include "tests/support/h5_read.hpp"
 #include "tests/support/files.hpp"
 
 namespace grit {
@@ -25,24 +25,6 @@ namespace fs = std::filesystem;
 using output::testing::H5Reader;
 
 fs::path fresh(const std::string& name) { return grit::testing::fresh_directory("table", name, true); }
-
-std::vector<std::string> h5_strings(const fs::path& file, const std::string& name) {
-  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  const hid_t d = H5Dopen2(f, name.c_str(), H5P_DEFAULT);
-  const hid_t space = H5Dget_space(d);
-  std::vector<char*> pointers(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
-  const hid_t type = H5Tcopy(H5T_C_S1);
-  H5Tset_size(type, H5T_VARIABLE);
-  H5Tset_cset(type, H5T_CSET_UTF8);
-  std::vector<std::string> out;
-  if (H5Dread(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, pointers.data()) >= 0)
-    for (char* p : pointers) out.emplace_back(p ? p : ""), H5free_memory(p);
-  H5Tclose(type);
-  H5Sclose(space);
-  H5Dclose(d);
-  H5Fclose(f);
-  return out;
-}
 
 TEST(SummaryFile, ReadsBackWhatWasWrittenBitIdentical) {
   cli::Summary s;
@@ -201,7 +183,7 @@ TEST(TableFile, CsvAndHdf5HoldTheColumnsWithTheirUnits) {
   EXPECT_TRUE(std::isnan(vx[0]));
   EXPECT_EQ(vx[1], 5e-324);
   EXPECT_EQ(h5.doubles("/impactor.0.theta_deg")[2], 1.0 / 3.0);
-  EXPECT_EQ(h5_strings(dir / "t.h5", "label"), (std::vector<std::string>{"plain", "a, b", "say \"hi\""}));
+  EXPECT_EQ(h5.strings("label"), (std::vector<std::string>{"plain", "a, b", "say \"hi\""}));
   {
     const hid_t f = H5Fopen((dir / "t.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
     const hid_t d = H5Dopen2(f, "run", H5P_DEFAULT);

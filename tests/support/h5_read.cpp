@@ -1,4 +1,4 @@
-#include "tests/output/h5_read.hpp"
+#include "tests/support/h5_read.hpp"
 
 #include <stdexcept>
 
@@ -77,6 +77,22 @@ std::vector<double> H5Reader::doubles(const std::string& dataset) const {
   const herr_t rc = count ? H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) : 0;
   H5Dclose(d);
   require(rc >= 0, "cannot read dataset " + dataset);
+  return out;
+}
+
+std::vector<std::string> H5Reader::strings(const std::string& dataset) const {
+  std::size_t count = 1;
+  for (hsize_t n : dims(dataset)) count *= n;
+  std::vector<char*> pointers(count, nullptr);
+  const hid_t d = H5Dopen2(file_, dataset.c_str(), H5P_DEFAULT);
+  require(d >= 0, "cannot open dataset " + dataset);
+  const hid_t type = vlen_string();
+  const herr_t rc = count ? H5Dread(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, pointers.data()) : 0;
+  H5Tclose(type);
+  H5Dclose(d);
+  require(rc >= 0, "cannot read dataset " + dataset);
+  std::vector<std::string> out;
+  for (char* p : pointers) out.emplace_back(p ? p : ""), H5free_memory(p);
   return out;
 }
 

@@ -22,6 +22,7 @@ class H5Reader {
   bool is_dataset(const std::string& path) const;
   std::vector<hsize_t> dims(const std::string& dataset) const;
   std::vector<double> doubles(const std::string& dataset) const;
+  std::vector<std::string> strings(const std::string& dataset) const;  // variable-length UTF-8
   std::vector<std::string> links(const std::string& group) const;  // sorted by name
 
   // Attributes of the object at `path` ("/" for the root).
