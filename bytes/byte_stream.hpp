@@ -13,6 +13,8 @@
 #include <type_traits>
 #include <vector>
 
+#include "bytes/fnv1a.hpp"
+
 namespace grit::bytes {
 
 // Values copied as raw bytes: trivially copyable types and Eigen's fixed-size matrices (plain
@@ -105,15 +107,35 @@ class ByteReader {
   std::size_t at_ = 0;
 };
 
+// The layout of a member list: FNV-1a over each member's name and size, in order. Stored before the
+// members, it versions them by their list: a checkpoint whose list differs from this grit's (a
+// member added, removed, renamed or resized) is refused, never misread, with no number to bump.
+template <class S>
+std::uint64_t layout_of() {
+  S s{};
+  std::uint64_t hash = fnv1a64_offset_basis;
+  S::for_each_field(s, [&](const char* name, const auto& v) {
+    const std::uint64_t size = sizeof(v);
+    hash = fnv1a64_chars(name, hash);
+    hash = fnv1a64_chars({reinterpret_cast<const char*>(&size), sizeof size}, hash);
+  });
+  return hash;
+}
+
 // A struct with a static for_each_field(s, f) that calls f(name, member) for each member, in order:
-// written and read member by member, so no padding byte is stored and a member added to the list
-// is saved with it (LoopState, the sequence's clock and rows).
+// its layout, then member by member, so no padding byte is stored and a member added to the list is
+// saved with it (LoopState, the sequence's clock and rows). `what` names it in the error of a
+// checkpoint written with another list.
 template <class S>
 void write_members(ByteWriter& out, const S& s) {
+  out.value(layout_of<S>());
   S::for_each_field(s, [&](const char*, const auto& v) { out.value(v); });
 }
 template <class S>
-S read_members(ByteReader& in) {
+S read_members(ByteReader& in, const std::string& what) {
+  if (in.value<std::uint64_t>() != layout_of<S>())
+    throw std::runtime_error("checkpoint: " + what +
+                             " was written with another member list (by another version of grit): rerun from the start");
   S s;
   S::for_each_field(s, [&](const char*, auto& v) { v = in.value<std::remove_cvref_t<decltype(v)>>(); });
   return s;

@@ -26,7 +26,8 @@ namespace grit::cli {
 
 namespace {
 
-constexpr std::uint64_t checkpoint_magic = 0x33504b4354495247ull;  // "GRITCKP3" (LoopState by its field list)
+constexpr std::uint64_t checkpoint_magic = 0x34504b4354495247ull;  // "GRITCKP4": the loop state versioned by its layout
+constexpr std::uint64_t checkpoint_magic_v3 = 0x33504b4354495247ull;  // "GRITCKP3": without the layout
 
 template <int D>
 RunResult run_dimension(const scene::Scene& sc, const RunOptions& o, bool quiet) {
@@ -40,8 +41,11 @@ RunResult run_dimension(const scene::Scene& sc, const RunOptions& o, bool quiet)
   if (o.restart) {
     const std::vector<std::byte> bytes = output::read_checkpoint(*o.restart);
     bytes::ByteReader in({reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()});
-    if (in.value<std::uint64_t>() != checkpoint_magic)
-      throw std::runtime_error(o.restart->string() + ": not a grit run checkpoint");
+    const auto magic = in.value<std::uint64_t>();
+    if (magic == checkpoint_magic_v3)
+      throw std::runtime_error(o.restart->string() + ": a run checkpoint of an older grit (format 3, before the "
+                                                     "layout-versioned state): rerun from the start");
+    if (magic != checkpoint_magic) throw std::runtime_error(o.restart->string() + ": not a grit run checkpoint");
     loop = read_loop_and_world(in, world, o.restart->string(), sc);
   }
   output::Recorder rec = o.restart ? output::Recorder::resume(o.out, D, {world.time(), !loop.extra_frame, !loop.extra_sample})

@@ -45,7 +45,7 @@ struct LoopState {
     f("extra_sample", s.extra_sample);
   }
   void write(bytes::ByteWriter& out) const { bytes::write_members(out, *this); }
-  static LoopState read(bytes::ByteReader& in) { return bytes::read_members<LoopState>(in); }
+  static LoopState read(bytes::ByteReader& in) { return bytes::read_members<LoopState>(in, "the loop state"); }
 };
 
 // Where a world's clock starts in the output: frames and samples are written at `time` + world

@@ -217,7 +217,8 @@ double World<D>::step() {
 }
 
 namespace {
-constexpr std::uint64_t state_magic = 0x3344574954495247ull;  // "GRITWD3" little-endian, version 3
+constexpr std::uint64_t state_magic = 0x3444574954495247ull;  // "GRITWD4" little-endian, version 4
+constexpr std::uint64_t state_magic_v3 = 0x3344574954495247ull;  // before the layout-versioned energy budget
 constexpr std::uint64_t state_magic_v1 = 0x3144574954495247ull;  // before EnergyBudget::collision_loss
 constexpr std::uint64_t state_magic_v2 = 0x3244574954495247ull;  // before the energy ledger
 }
@@ -247,6 +248,9 @@ void World<D>::restore_state(std::span<const std::uint8_t> bytes) {
   if (magic == state_magic_v2)
     throw std::runtime_error("checkpoint: a world state of an older grit (version 2, before the energy ledger): "
                              "rerun from the start");
+  if (magic == state_magic_v3)
+    throw std::runtime_error("checkpoint: a world state of an older grit (version 3, before the layout-versioned "
+                             "energy budget): rerun from the start");
   if (magic != state_magic) throw std::runtime_error("checkpoint: not a grit world state");
   if (in.value<std::uint32_t>() != D) throw std::runtime_error("checkpoint: saved from a world of another dimension");
   target_.restore_state(in);

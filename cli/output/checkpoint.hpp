@@ -19,9 +19,11 @@
 namespace grit::output {
 
 // 2: the particle fields gained viscosity_gradient (the reconstruction viscosity); 3: and
-// density_reset_heat (mls_density's ledger line), and the rigid state its collision record. An
-// older checkpoint is refused with its version named, not misread.
-inline constexpr std::uint32_t checkpoint_format_version = 3;
+// density_reset_heat (mls_density's ledger line), and the rigid state its collision record; 4: the
+// structs inside are versioned by their member lists' layouts (bytes::layout_of), which refuse a
+// changed list by themselves from now on. An older checkpoint is refused with its version named,
+// not misread.
+inline constexpr std::uint32_t checkpoint_format_version = 4;
 inline constexpr std::size_t checkpoint_header_bytes = 32;
 
 // Writes PATH.tmp, fsyncs it and renames it over PATH. Throws OutputError naming the file; on

@@ -134,13 +134,13 @@ class SequenceRun {
     if (magic != sequence_magic)
       throw std::runtime_error(origin + ": not a checkpoint of a grit sequence (this scene has [sequence])");
     check_scene_hash(origin, in.value<std::uint64_t>(), sc_);
-    clock_ = bytes::read_members<SequenceClock>(in);
+    clock_ = bytes::read_members<SequenceClock>(in, "the sequence clock");
     const auto row_count = in.value<std::uint64_t>();
     if (row_count > seq_.impacts.size())
       throw std::runtime_error(origin + ": the sequence's state is damaged (" + std::to_string(row_count) +
                                " impacts measured of " + std::to_string(seq_.impacts.size()) + ")");
     rows_.clear();
-    for (std::uint64_t k = 0; k < row_count; ++k) rows_.push_back(bytes::read_members<SequenceRow>(in));
+    for (std::uint64_t k = 0; k < row_count; ++k) rows_.push_back(bytes::read_members<SequenceRow>(in, "a sequence row"));
     const auto profile_count = in.value<std::uint64_t>();
     profiles_.rows.assign(profile_count, {});
     for (auto& row : profiles_.rows) in.array(row);

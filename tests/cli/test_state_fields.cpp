@@ -30,7 +30,7 @@ TEST(StateFields, LoopStateRoundTripsMemberByMember) {
   s.write(out);
   std::size_t members = 0, listed = 0;
   cli::LoopState::for_each_field(s, [&](const char*, const auto& v) { members += sizeof(v), ++listed; });
-  EXPECT_EQ(out.bytes().size(), members) << "only the members' bytes";
+  EXPECT_EQ(out.bytes().size(), sizeof(std::uint64_t) + members) << "the layout and the members' bytes only";
   EXPECT_EQ(listed, 8u);
   bytes::ByteReader in(out.bytes());
   const cli::LoopState r = cli::LoopState::read(in);
@@ -56,7 +56,7 @@ TEST(StateFields, EnergyBudgetRoundTripsLineByLine) {
             sizeof(double) * (std::size(coupling::EnergyBudget::lines) + 1 + std::size(sph::TargetEnergy::lines)));
   bytes::ByteWriter out;
   b.write(out);
-  EXPECT_EQ(out.bytes().size(), sizeof(coupling::EnergyBudget));
+  EXPECT_EQ(out.bytes().size(), sizeof(std::uint64_t) + sizeof(coupling::EnergyBudget));
   bytes::ByteReader in(out.bytes());
   const coupling::EnergyBudget r = coupling::EnergyBudget::read(in);
   EXPECT_TRUE(in.done());
@@ -87,9 +87,9 @@ std::size_t round_trip_members(std::size_t expected_members) {
   EXPECT_EQ(listed, expected_members);
   bytes::ByteWriter out;
   bytes::write_members(out, s);
-  EXPECT_EQ(out.bytes().size(), members) << "only the members' bytes, no padding";
+  EXPECT_EQ(out.bytes().size(), sizeof(std::uint64_t) + members) << "the layout and the members' bytes, no padding";
   bytes::ByteReader in(out.bytes());
-  S r = bytes::read_members<S>(in);
+  S r = bytes::read_members<S>(in, "s");
   EXPECT_TRUE(in.done());
   bytes::ByteWriter again;
   bytes::write_members(again, r);
@@ -110,4 +110,67 @@ TEST(StateFields, SequenceClockRoundTripsMemberByMember) {
 TEST(StateFields, SequenceRowRoundTripsMemberByMember) {
   // 4 bytes of padding after end_code (int32) are not stored.
   EXPECT_EQ(round_trip_members<cli::SequenceRow>(31), sizeof(cli::SequenceRow) - 4);
+}
+
+// The layout versions a member list: bytes written with one list are refused by a reader with
+// another (a member renamed, or resized), and the energy budget's lines likewise.
+namespace {
+struct Before {
+  std::int32_t count = 0;
+  double value = 0.0;
+  template <class S, class F>
+  static void for_each_field(S& s, F&& f) {
+    f("count", s.count);
+    f("value", s.value);
+  }
+};
+struct Renamed {
+  std::int32_t count = 0;
+  double speed = 0.0;
+  template <class S, class F>
+  static void for_each_field(S& s, F&& f) {
+    f("count", s.count);
+    f("speed", s.speed);
+  }
+};
+struct Resized {
+  std::int64_t count = 0;
+  double value = 0.0;
+  template <class S, class F>
+  static void for_each_field(S& s, F&& f) {
+    f("count", s.count);
+    f("value", s.value);
+  }
+};
+}  // namespace
+
+TEST(StateFields, AnotherMemberListIsRefusedByItsLayout) {
+  bytes::ByteWriter out;
+  bytes::write_members(out, Before{3, 2.5});
+  EXPECT_NE(bytes::layout_of<Before>(), bytes::layout_of<Renamed>());
+  EXPECT_NE(bytes::layout_of<Before>(), bytes::layout_of<Resized>());
+  for (int k = 0; k < 2; ++k) {
+    bytes::ByteReader in(out.bytes());
+    try {
+      if (k == 0) bytes::read_members<Renamed>(in, "the test state");
+      else bytes::read_members<Resized>(in, "the test state");
+      ADD_FAILURE() << "read with another list";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("the test state was written with another member list"), std::string::npos)
+          << e.what();
+    }
+  }
+  bytes::ByteReader in(out.bytes());
+  const Before back = bytes::read_members<Before>(in, "the test state");
+  EXPECT_EQ(back.count, 3);
+  EXPECT_EQ(back.value, 2.5);
+  // The energy budget: its first word is its lines' layout.
+  bytes::ByteWriter budget;
+  coupling::EnergyBudget{}.write(budget);
+  bytes::ByteReader head(budget.bytes());
+  EXPECT_EQ(head.value<std::uint64_t>(), coupling::EnergyBudget::layout());
+  std::vector<std::uint8_t> other = budget.bytes();
+  other[0] ^= 1;
+  bytes::ByteReader damaged(other);
+  EXPECT_THROW(coupling::EnergyBudget::read(damaged), std::runtime_error);
 }
