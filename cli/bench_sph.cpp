@@ -18,6 +18,9 @@
 #include "commands.hpp"
 #include "sph/constitutive/materials.hpp"
 #include "sph/lattice.hpp"
+#include "sph/space_filling_order.hpp"
+#include <numeric>
+#include <random>
 #include "sph/target.hpp"
 
 namespace grit::cli {
@@ -43,7 +46,8 @@ sph::TargetModel bench_model(double dx, double smoothing_ratio, bool pair_cache)
 }
 
 template <int D>
-void bench_one(long target_size, int threads, int steps_requested, double smoothing_ratio, bool pair_cache, bool stages) {
+void bench_one(long target_size, int threads, int steps_requested, double smoothing_ratio, bool pair_cache,
+               const std::string& order, bool stages) {
   const double dx = 50e-6;
   const long side = std::lround(std::pow(static_cast<double>(target_size), 1.0 / D));
   const sph::Vec<D> hi = sph::Vec<D>::Constant(static_cast<double>(side) * dx);
@@ -55,6 +59,13 @@ void bench_one(long target_size, int threads, int steps_requested, double smooth
     const sph::Vec<D> x = particles.position[i] / (static_cast<double>(side) * dx);
     particles.velocity[i][0] = 80.0 * std::sin(3.0 * x[D - 1]);
     particles.velocity[i][D - 1] = -60.0 * x[D - 1];
+  }
+  if (order == "morton") sph::reorder(particles, sph::morton_order(particles.position, dx));
+  if (order == "random") {
+    std::vector<std::uint32_t> shuffled(particles.size());
+    std::iota(shuffled.begin(), shuffled.end(), 0u);
+    std::shuffle(shuffled.begin(), shuffled.end(), std::mt19937(1));
+    sph::reorder(particles, shuffled);
   }
   omp_set_num_threads(threads);
   sph::Target<D> target(bench_model(dx, smoothing_ratio, pair_cache), std::move(particles));
@@ -71,9 +82,9 @@ void bench_one(long target_size, int threads, int steps_requested, double smooth
   const double seconds = omp_get_wtime() - t0;
   const double rate = static_cast<double>(n) * steps / seconds;
   const double neighbours = static_cast<double>(target.grid().pair_count()) / static_cast<double>(n);
-  std::printf("%dD %9zu particles %2d threads %5d steps  h/dx %.2f %6.1f neighbours  cache %-3s %7.3f M particle-steps/s  "
-              "%6.0f bytes/particle  peak RSS %7.1f MiB\n",
-              D, n, threads, steps, smoothing_ratio, neighbours, pair_cache ? "on" : "off", rate / 1e6,
+  std::printf("%dD %9zu particles %2d threads %5d steps  h/dx %.2f %6.1f neighbours  cache %-3s %-7s %7.3f M "
+              "particle-steps/s  %6.0f bytes/particle  peak RSS %7.1f MiB\n",
+              D, n, threads, steps, smoothing_ratio, neighbours, pair_cache ? "on" : "off", order.c_str(), rate / 1e6,
               static_cast<double>(target.bytes()) / static_cast<double>(n), peak_rss_mib());
   if (stages) {
     const double total = target.timers().total_seconds();
@@ -127,10 +138,11 @@ int run_bench_sph(const BenchOptions& o) {
     for (double ratio : o.smoothing_ratios)
       for (long size : o.sizes)
         for (int t : o.threads)
-          for (const std::string& cache : o.pair_cache) {
-            if (d == 2) bench_one<2>(size, t, o.steps, ratio, cache == "on", o.stages);
-            else bench_one<3>(size, t, o.steps, ratio, cache == "on", o.stages);
-          }
+          for (const std::string& cache : o.pair_cache)
+            for (const std::string& order : o.orders) {
+              if (d == 2) bench_one<2>(size, t, o.steps, ratio, cache == "on", order, o.stages);
+              else bench_one<3>(size, t, o.steps, ratio, cache == "on", order, o.stages);
+            }
   return 0;
 }
 

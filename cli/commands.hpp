@@ -43,6 +43,10 @@ struct BenchOptions {
   std::vector<std::string> pair_cache = {"on"};  // "on", "off": numerics.pair_cache
   bool stages = false;  // print each stage's share of the step
   bool busy = false;    // measure with every core kept busy by as many spinning processes
+  // The particles' storage order: "lattice" (as built, x fastest), "morton" (Z-order of the lattice
+  // cells), "random" (shuffled, seed 1: storage with no locality). docs/performance.md measures
+  // Morton slower than the lattice here, and grit keeps the lattice order.
+  std::vector<std::string> orders = {"lattice"};
   std::vector<double> smoothing_ratios = {1.3};  // h/dx values: neighbour counts (3D: 1.3 ~ 70, 1.0 ~ 30)
 };
 int run_bench_sph(const BenchOptions& options);

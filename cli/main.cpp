@@ -87,6 +87,8 @@ int main(int argc, char** argv) {
   bench_sph->add_flag("--stages", bench.stages, "Print each stage's share of the step time");
   bench_sph->add_flag("--busy", bench.busy,
                       "Keep every core busy with as many spinning processes while measuring (a shared machine)");
+  bench_sph->add_option("--order", bench.orders, "Particle storage orders to run (lattice, morton, random)")
+      ->check(CLI::IsMember({"lattice", "morton", "random"}));
   bench_sph->add_option("--smoothing-ratio", bench.smoothing_ratios, "h/dx values to run (sets the neighbour count)")
       ->check(CLI::Range(1.0, 2.0));  // numerics.smoothing_ratio's range
 

@@ -1,5 +1,6 @@
 grit_test(test_sph_numerics
   SOURCES test_kernel.cpp test_neighbour_grid.cpp test_corrections.cpp test_erosion.cpp test_target_body.cpp
+          test_space_filling_order.cpp
           test_target_extent.cpp
   LIBS grit_sph)
 grit_test(test_sph_dynamics
