@@ -62,6 +62,15 @@ TEST(VerificationCasesLong, KamoulakosBarWithTheReconstructionViscosity) {
   expect_kamoulakos({"numerics.viscosity_switch=\"reconstruction\""}, 0.03, 0.11);
 }
 
+// The artificial stress against the tensile instability narrows the foot (docs/energy.md section 4c:
+// +28% -> +11.4% at L0/75 with epsilon 0.1, the length -2.8%): the bounds are the measured values
+// rounded out, so that a change that loses the narrowing fails.
+TEST(VerificationCasesLong, KamoulakosBarWithArtificialStress) {
+  expect_kamoulakos({"effects=[\"elasticity\", \"plasticity\", \"artificial_viscosity\", \"artificial_stress\"]",
+                     "numerics.artificial_stress_epsilon=0.1"},
+                    0.03, 0.12);
+}
+
 // Without the artificial stress the tensile instability breaks the rings up (Gray et al. 2001):
 // the run is the shipped case with the effect removed.
 TEST(VerificationCasesLong, RubberRingsWithoutArtificialStressBreakUp) {
