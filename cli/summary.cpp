@@ -118,7 +118,9 @@ void print_summary(std::ostream& out, const Summary& s) {
     out << "  target: " << s.extent.size()[0] * 1e3 << " x " << s.extent.size()[1] * 1e3;
     if (s.dimension == 3) out << " x " << s.extent.size()[2] * 1e3;
     out << " mm; width at its " << (s.extent.upper_end ? "upper " : "lower ") << axis_names[s.extent.axis]
-        << " end " << 2.0 * s.extent.end_radius * 1e3 << " mm\n";
+        << " end " << 2.0 * s.extent.end_radius * 1e3 << " mm";
+    if (s.extent.max_radius > s.extent.end_radius) out << " (widest " << 2.0 * s.extent.max_radius * 1e3 << " mm)";
+    out << "\n";
   }
   for (std::size_t k = 0; k < s.bodies.size(); ++k)
     out << "  body " << k << ": centre of mass (" << s.bodies[k].centre_of_mass.x() << ", "

@@ -241,6 +241,8 @@ void summary_members(Io& io, S& s) {
       x.member("end_band_m", s.extent.band);
       x.member("end_radius_m", s.extent.end_radius);
       x.derived("end_width_m", 2.0 * s.extent.end_radius);
+      x.member_if_present("max_radius_m", s.extent.max_radius);  // absent in older files
+      x.derived("max_width_m", 2.0 * s.extent.max_radius);
     });
   });
   io.objects("target_bodies", s.bodies, [](auto& o, auto& b) {

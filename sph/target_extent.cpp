@@ -33,14 +33,17 @@ TargetExtent target_extent(const Particles<D>& p, const std::vector<bool>& attac
   // outermost centre.
   const double end = upper_end ? hi[axis] : lo[axis];
   const double reach = std::max(0.0, band - 0.5 * dx);
-  double radius = 0.0;
+  double radius = 0.0, widest = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    if (!attached[i] || std::abs(p.position[i][axis] - end) > reach) continue;
+    if (!attached[i]) continue;
     Vec<D> off = p.position[i] - centroid;
     off[axis] = 0.0;
-    radius = std::max(radius, off.norm());
+    const double r = off.norm();
+    widest = std::max(widest, r);
+    if (std::abs(p.position[i][axis] - end) <= reach) radius = std::max(radius, r);
   }
   e.end_radius = radius + 0.5 * dx;  // to the outer side of the cell
+  e.max_radius = widest + 0.5 * dx;
   return e;
 }
 

@@ -22,6 +22,9 @@ struct TargetExtent {
   // Largest distance from the centroid line (the line along `axis` through the attached particles'
   // centre of mass) of a face particle's cell, m: the half-width in 2D, the radius in 3D.
   double end_radius = 0.0;
+  // The same for every attached particle, m: the widest point whatever its height. A foot that
+  // lies on the wall has max_radius = end_radius; a rim lifted off it (a lip) shows only here.
+  double max_radius = 0.0;
   std::size_t particles = 0;  // attached particles measured
 };
 

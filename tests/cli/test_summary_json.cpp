@@ -57,6 +57,7 @@ cli::Summary filled(int dimension, bool hit, bool moves, bool sequence) {
     s.extent.lower = {next(), next(), next()};
     s.extent.upper = {next(), next(), next()};
     s.extent.axis = 2, s.extent.upper_end = false, s.extent.band = next(), s.extent.end_radius = next();
+    s.extent.max_radius = next();
     s.extent.particles = 77;
     s.bodies.push_back({11, next(), {next(), next(), next()}, {next(), next(), next()}});
   }

@@ -34,6 +34,19 @@ TEST(TargetExtent, FootOfAMushroomedBar) {
   // One layer deep (band = dx) is still the foot; the upper end is the bar.
   EXPECT_NEAR(2 * target_extent(p, attached, dx, 1, false, dx).end_radius, 16 * dx, 1e-15);
   EXPECT_NEAR(2 * target_extent(p, attached, dx, 1, true, 2 * dx).end_radius, 10 * dx, 1e-15);
+  // The foot lies on the wall: its widest point is the end's.
+  EXPECT_NEAR(low.max_radius, low.end_radius, 1e-15);
+}
+
+// A rim lifted off the wall (a lip): a particle at 12.5 dx from the axis, 3 dx above the end face,
+// outside the 2 dx band. The end radius stays the foot's; the widest point is the lip's.
+TEST(TargetExtent, ALiftedLipIsTheWidestPointNotTheEnds) {
+  Particles<2> p = lattice_block<2>(Vec<2>(-5 * dx, 0.0), Vec<2>(5 * dx, 30 * dx), dx, 8960.0);
+  p.add(Vec<2>(12.5 * dx, 3.5 * dx), Vec<2>::Zero(), p.mass[0], 8960.0);
+  p.add(Vec<2>(-12.5 * dx, 3.5 * dx), Vec<2>::Zero(), p.mass[0], 8960.0);  // symmetric: centroid x = 0
+  const TargetExtent e = target_extent(p, std::vector<bool>(p.size(), true), dx, 1, false, 2 * dx);
+  EXPECT_NEAR(2 * e.end_radius, 10 * dx, 1e-15);
+  EXPECT_NEAR(e.max_radius, 13 * dx, 1e-15);
 }
 
 // 3D: a cylinder of radius 9 dx on the lattice; its end radius is that of its outermost cell, between
