@@ -124,7 +124,7 @@ std::uint64_t layout_of() {
 
 // A struct with a static for_each_field(s, f) that calls f(name, member) for each member, in order:
 // its layout, then member by member, so no padding byte is stored and a member added to the list is
-// saved with it (LoopState, the sequence's clock and rows). `what` names it in the error of a
+// saved with it (LoopState, the energy budget, the sequence's clock and rows). `what` names it in the error of a
 // checkpoint written with another list.
 template <class S>
 void write_members(ByteWriter& out, const S& s) {

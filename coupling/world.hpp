@@ -97,31 +97,17 @@ struct EnergyBudget {
       {"gravity_work", &EnergyBudget::gravity_work, true},
       {"collision_loss", &EnergyBudget::collision_loss, false},
   };
-  // Every value, line by line, after the lines' layout (their names: bytes::layout_of's rule), which
-  // a checkpoint with other lines fails on: the checkpoint's form.
-  static std::uint64_t layout() {
-    std::uint64_t hash = bytes::fnv1a64_offset_basis;
-    for (const Line& l : lines) hash = bytes::fnv1a64_chars(l.name, hash);
-    hash = bytes::fnv1a64_chars("initial_total", hash);
-    for (const auto& l : sph::TargetEnergy::lines) hash = bytes::fnv1a64_chars(l.name, hash);
-    return hash;
+  // Every value by name, in checkpoint order (the budget's lines, initial_total, the target's
+  // ledger): the checkpoint writes and reads them through bytes::write_members / read_members, so
+  // they carry their layout and a checkpoint with other lines is refused.
+  template <class S, class F>
+  static void for_each_field(S& s, F&& f) {
+    for (const Line& l : lines) f(l.name, s.*l.value);
+    f("initial_total", s.initial_total);
+    for (const auto& l : sph::TargetEnergy::lines) f(l.name, s.target.*l.value);
   }
-  void write(bytes::ByteWriter& out) const {
-    out.value(layout());
-    for (const Line& l : lines) out.value(this->*l.value);
-    out.value(initial_total);
-    for (const auto& l : sph::TargetEnergy::lines) out.value(target.*l.value);
-  }
-  static EnergyBudget read(bytes::ByteReader& in) {
-    if (in.value<std::uint64_t>() != layout())
-      throw std::runtime_error("checkpoint: the energy budget was written with other ledger lines (by another "
-                               "version of grit): rerun from the start");
-    EnergyBudget b;
-    for (const Line& l : lines) b.*l.value = in.value<double>();
-    b.initial_total = in.value<double>();
-    for (const auto& l : sph::TargetEnergy::lines) b.target.*l.value = in.value<double>();
-    return b;
-  }
+  void write(bytes::ByteWriter& out) const { bytes::write_members(out, *this); }
+  static EnergyBudget read(bytes::ByteReader& in) { return bytes::read_members<EnergyBudget>(in, "the energy budget"); }
 
   double mechanical() const { return impactor_translational + impactor_rotational + target_kinetic + target_internal; }
   // Zero up to the rigid integrators' rotational error: everything else is exact bookkeeping.

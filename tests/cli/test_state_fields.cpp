@@ -168,7 +168,7 @@ TEST(StateFields, AnotherMemberListIsRefusedByItsLayout) {
   bytes::ByteWriter budget;
   coupling::EnergyBudget{}.write(budget);
   bytes::ByteReader head(budget.bytes());
-  EXPECT_EQ(head.value<std::uint64_t>(), coupling::EnergyBudget::layout());
+  EXPECT_EQ(head.value<std::uint64_t>(), bytes::layout_of<coupling::EnergyBudget>());
   std::vector<std::uint8_t> other = budget.bytes();
   other[0] ^= 1;
   bytes::ByteReader damaged(other);
