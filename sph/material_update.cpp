@@ -115,6 +115,18 @@ void book_density_reset(Particles<D>& p, const std::vector<double>& old_density,
 }
 
 template <int D>
+void zero_pressure_densities(const Particles<D>& p, const Material& material, std::vector<double>& out) {
+  const std::size_t n = p.size();
+  out.resize(n);
+  std::visit(
+      [&](const auto& eos) {
+#pragma omp parallel for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) out[i] = eos.zero_pressure_density(p.specific_internal_energy[i]);
+      },
+      material.eos);
+}
+
+template <int D>
 void advance_deviatoric_stress(Particles<D>& p, const Elasticity& elastic, double dt) {
   const std::size_t n = p.size();
   const double G = elastic.shear_modulus();
@@ -255,6 +267,7 @@ void compute_artificial_stress(Particles<D>& p, double epsilon) {
 #define GRIT_INSTANTIATE(D)                                                              \
   template void update_pressure<D>(Particles<D>&, const Material&, bool);          \
   template void book_density_reset<D>(Particles<D>&, const std::vector<double>&, const Material&); \
+  template void zero_pressure_densities<D>(const Particles<D>&, const Material&, std::vector<double>&); \
   template void advance_deviatoric_stress<D>(Particles<D>&, const Elasticity&, double);  \
   template void return_to_yield_surface<D>(Particles<D>&, const Material&);         \
   template void heat_adiabatically<D>(Particles<D>&, const Material&);             \

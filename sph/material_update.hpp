@@ -23,6 +23,11 @@ void update_pressure(Particles<D>& p, const Material& material, bool strength);
 template <int D>
 void book_density_reset(Particles<D>& p, const std::vector<double>& old_density, const Material& material);
 
+// The density at which each particle's pressure vanishes at its own energy, rho_0p(e) (rho0 for the
+// linear EOS): what the MLS filter measures compression against (sph/mls_density.hpp). Sized to n.
+template <int D>
+void zero_pressure_densities(const Particles<D>& p, const Material& material, std::vector<double>& out);
+
 // s <- Q s Q^T + 2 G dt dev(edot), from the velocity gradient of the step (Jaumann rate).
 template <int D>
 void advance_deviatoric_stress(Particles<D>& p, const Elasticity& elastic, double dt);

@@ -98,6 +98,11 @@ struct Particles {
   }
 
   bool failed(std::size_t i) const { return !damage.empty() && damage[i] >= 1.0; }
+  // Past the damage criterion but not failed: the fracture_energy law's softening band (under the
+  // instant law the criterion's sum reaching 1 is failure, so no particle is ever softening).
+  bool softening(std::size_t i) const {
+    return !damage_initiation.empty() && damage_initiation[i] >= 1.0 && !failed(i);
+  }
 
   // Keeps the particles with keep[i] true and removes the others from every allocated field, in
   // place and in order (ids stay those of the original lattice). Returns how many were removed.

@@ -109,7 +109,8 @@ void Target<D>::compute_forces() {
   if (fx.mls_density && steps_ > 0 && steps_ % num.mls_interval == 0) {
     timers_.time(Stage::mls_density, [&] {
       density_before_reset_ = p.density;  // sized once: no allocation after the first reset
-      reinitialise_density_mls(p, grid_, num, mls_scratch_);
+      zero_pressure_densities(p, model_.material, mls_reference_);
+      reinitialise_density_mls(p, grid_, num, mls_scratch_, &mls_reference_);
       book_density_reset(p, density_before_reset_, model_.material);
     });
   }

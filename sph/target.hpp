@@ -95,6 +95,7 @@ class Target {
   Timers timers_;
   std::vector<std::string> stages_;
   std::vector<double> mls_scratch_;
+  std::vector<double> mls_reference_;  // each particle's zero-pressure density, what the filter compares with
   std::vector<double> density_before_reset_;  // the densities a reset replaced, for the ledger
   Array<Vec<D>> listed_position_;  // positions at the last neighbour build
   mutable std::vector<Vec<D>, Eigen::aligned_allocator<Vec<D>>> vec_scratch_;

@@ -4,10 +4,14 @@
 // arithmetic; the tolerances are round-off amplified by the conditioning of the small matrices.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "models.hpp"
+#include "sph/constitutive/materials.hpp"
 #include "sph/kernel_correction.hpp"
+#include "sph/material_update.hpp"
 #include "sph/mls_density.hpp"
 #include "sph/pair_terms.hpp"
 
@@ -179,4 +183,83 @@ TEST(MlsDensity, FailedAndIntactParticlesAreSeparatePhases) {
   reinitialise_density_mls(p, grid, model.numerics, scratch);
   for (std::size_t i = 0; i < p.size(); ++i)
     ASSERT_NEAR(p.density[i], p.failed(i) ? 900.0 : 1000.0, 1e-12 * 1000.0) << "particle " << i;
+}
+
+// A softening band (past the damage criterion, not failed: a crack opening) is a phase of its own
+// that keeps the continuity density: a band dilated to 0.8 rho0 between intact blocks must keep its
+// 0.8 rho0 (a reset would average it with the intact rho0 and book that EOS energy as heat, the
+// -12.8% of docs/energy.md 2b), and the intact particles beside it must keep rho0, not be pulled into
+// tension. A failed block at 0.9 rho0 stays a phase of its own. Tolerance as above.
+TEST(MlsDensity, SofteningParticlesKeepTheirContinuityDensity) {
+  const double dx = 1e-3;
+  auto model = test_models::elastic_model(1000.0, 1e9, 0.3, dx);
+  Particles<2> p = lattice_block<2>(Vec<2>::Zero(), Vec<2>::Constant(24 * dx), dx, 1000.0);
+  p.damage.assign(p.size(), 0.0);
+  p.damage_initiation.assign(p.size(), 0.0);
+  auto expected = [&](std::size_t i) {
+    const double x = p.position[i].x();
+    return x < 6 * dx ? 900.0 : (x > 11 * dx && x < 14 * dx) ? 800.0 + p.position[i].y() : 1000.0;
+  };
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double x = p.position[i].x();
+    if (x < 6 * dx) p.damage[i] = 1.0, p.damage_initiation[i] = 1.3;
+    if (x > 11 * dx && x < 14 * dx) p.damage[i] = 0.4, p.damage_initiation[i] = 1.0 + 0.1 * (x > 12.5 * dx);
+    p.density[i] = expected(i);  // same mass, larger volume where dilated
+  }
+  NeighbourGrid<2> grid;
+  grid.build(p.position, 2.0 * model.numerics.smoothing_length());
+  std::vector<double> scratch;
+  reinitialise_density_mls(p, grid, model.numerics, scratch);
+  std::size_t softening = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    softening += p.softening(i);
+    ASSERT_NEAR(p.density[i], expected(i), 1e-12 * 1000.0) << "particle " << i;
+  }
+  EXPECT_EQ(softening, 3u * 24u) << "three columns of the lattice soften";
+}
+
+// Under the instant law the criterion's sum reaching 1 is failure: no particle is softening.
+TEST(MlsDensity, NoSofteningPhaseUnderTheInstantLaw) {
+  Particles<2> p;
+  p.add(Vec<2>(0, 0), Vec<2>::Zero(), 1e-3, 1000.0);
+  p.add(Vec<2>(1e-3, 0), Vec<2>::Zero(), 1e-3, 1000.0);
+  EXPECT_FALSE(p.softening(0)) << "without the damage fields nothing softens";
+  p.damage = {1.0, 0.7};
+  p.damage_initiation = {1.0, 0.7};
+  EXPECT_TRUE(p.failed(0));
+  EXPECT_FALSE(p.softening(0)) << "failed is not softening";
+  EXPECT_FALSE(p.softening(1)) << "below the criterion is intact";
+}
+
+// The filter measures compression against each particle's zero-pressure density. A stress-free
+// Al6061-T6 block (Mie-Grueneisen EOS) whose left half is hot (e = 1 MJ/kg: expanded at p = 0 by
+// Gamma rho0 e / K, about 5%) and right half cold: every particle is at its own rho_0p(e), p = 0
+// everywhere, and a reset must leave it so (to round-off, 1e-12 relative). The plain density filter
+// smooths the 5% step across the interface and puts the hot edge in compression and the cold edge in
+// tension, by GPa (the negative resets' heat of docs/energy.md 2b); checked too, so that the test
+// shows what the reference is for.
+TEST(MlsDensity, AHeatedBlockAtZeroPressureStaysAtZeroPressure) {
+  const double dx = 1e-3;
+  const Material al = al6061_t6();
+  auto model = test_models::elastic_model(2703.0, 1e9, 0.3, dx);
+  Particles<2> p = lattice_block<2>(Vec<2>::Zero(), Vec<2>::Constant(20 * dx), dx, 2703.0);
+  p.specific_internal_energy.assign(p.size(), 0.0);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.position[i].x() < 10 * dx) p.specific_internal_energy[i] = 1e6;
+  std::vector<double> reference;
+  zero_pressure_densities(p, al, reference);
+  for (std::size_t i = 0; i < p.size(); ++i) p.density[i] = reference[i];  // same mass, the volume of p = 0
+  ASSERT_LT(reference.front(), 0.97 * reference.back()) << "the hot half is expanded by several per cent";
+  const std::vector<double> before = p.density;
+  NeighbourGrid<2> grid;
+  grid.build(p.position, 2.0 * model.numerics.smoothing_length());
+  std::vector<double> scratch;
+  Particles<2> plain = p;
+  reinitialise_density_mls(p, grid, model.numerics, scratch, &reference);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    ASSERT_NEAR(p.density[i], before[i], 1e-12 * before[i]) << "particle " << i;
+  reinitialise_density_mls(plain, grid, model.numerics, scratch);
+  double largest = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) largest = std::max(largest, std::abs(plain.density[i] / before[i] - 1.0));
+  EXPECT_GT(largest, 0.01) << "the plain filter moves the interface's densities by more than 1%";
 }
