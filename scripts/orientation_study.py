@@ -35,7 +35,7 @@ QUANTITIES = [  # column of sweep.csv, printed name, factor to the printed unit
 
 
 def read_runs(folder):
-    """sample index -> row, for the runs that ended normally; the folder's spacing from its plan."""
+    """sample index -> row, for the runs that ended normally (an errored run is left out, with a word)."""
     rows = {}
     with open(os.path.join(folder, "sweep.csv")) as f:
         for r in csv.DictReader(f):

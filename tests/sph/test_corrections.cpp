@@ -233,9 +233,9 @@ TEST(MlsDensity, NoSofteningPhaseUnderTheInstantLaw) {
 
 // The filter measures compression against each particle's zero-pressure density. A stress-free
 // Al6061-T6 block (Mie-Grueneisen EOS) whose left half is hot (e = 1 MJ/kg: expanded at p = 0 by
-// Gamma rho0 e / K, about 5%) and right half cold: every particle is at its own rho_0p(e), p = 0
+// Gamma rho0 e / K: rho_0p is 0.937 rho0) and right half cold: every particle is at its own rho_0p(e), p = 0
 // everywhere, and a reset must leave it so (to round-off, 1e-12 relative). The plain density filter
-// smooths the 5% step across the interface and puts the hot edge in compression and the cold edge in
+// smooths the 6% step across the interface and puts the hot edge in compression and the cold edge in
 // tension, by GPa (the negative resets' heat of docs/energy.md 2b); checked too, so that the test
 // shows what the reference is for.
 TEST(MlsDensity, AHeatedBlockAtZeroPressureStaysAtZeroPressure) {
@@ -262,4 +262,25 @@ TEST(MlsDensity, AHeatedBlockAtZeroPressureStaysAtZeroPressure) {
   double largest = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) largest = std::max(largest, std::abs(plain.density[i] / before[i] - 1.0));
   EXPECT_GT(largest, 0.01) << "the plain filter moves the interface's densities by more than 1%";
+}
+
+// The Shepard fallback filters the same ratio: two particles (too few for the linear system), one hot
+// and one cold, each at its own zero-pressure density, keep their densities (the plain Shepard sum
+// would give both the mean of the two, one compressed and one stretched).
+TEST(MlsDensity, ShepardFallbackKeepsEachParticlesZeroPressureDensity) {
+  const Material al = al6061_t6();
+  auto model = test_models::elastic_model(2703.0, 1e9, 0.3, 1e-3);
+  Particles<2> p;
+  p.add(Vec<2>(0, 0), Vec<2>::Zero(), 2.703e-3, 2703.0);
+  p.add(Vec<2>(1e-3, 0), Vec<2>::Zero(), 2.703e-3, 2703.0);
+  p.specific_internal_energy = {1e6, 0.0};
+  std::vector<double> reference;
+  zero_pressure_densities(p, al, reference);
+  p.density = reference;
+  NeighbourGrid<2> grid;
+  grid.build(p.position, 2.0 * model.numerics.smoothing_length());
+  std::vector<double> scratch;
+  EXPECT_EQ(reinitialise_density_mls(p, grid, model.numerics, scratch, &reference), 2u);
+  EXPECT_NEAR(p.density[0], reference[0], 1e-12 * reference[0]);
+  EXPECT_NEAR(p.density[1], reference[1], 1e-12 * reference[1]);
 }
