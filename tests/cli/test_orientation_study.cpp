@@ -2,7 +2,10 @@
 // intervals over the same orientations, and the paired differences between spacings, on constructed
 // tables whose figures are known by hand (the script's --self-test: means 2e-3 and 3e-3 of three
 // samples, interval t(2) s / sqrt(3), every paired difference 1e-3 with a zero interval, an errored
-// run left out).
+// run left out; each run's first contact from a constructed series, its omega_z -2000 rad/s on
+// average, one lower in the fine folder). scripts/contact_episodes.py, which reads those series:
+// a contact with a chatter gap shorter than the free flight that ends an episode is one episode,
+// with a shorter flight two; the state at an episode's end is the first sample without a pair.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -14,12 +17,16 @@ namespace {
 namespace fs = std::filesystem;
 using grit::output::testing::run_command;
 using grit::output::testing::system_python;
-}  // namespace
 
-TEST(OrientationStudy, MeansIntervalsAndPairedDifferences) {
+void expect_self_test_passes(const std::string& name) {
   if (!fs::exists(system_python)) GTEST_SKIP() << "no " << system_python;
   std::string output;
-  const std::string script = std::string(GRIT_SOURCE_DIR) + "/scripts/orientation_study.py";
+  const std::string script = std::string(GRIT_SOURCE_DIR) + "/scripts/" + name;
   EXPECT_EQ(run_command(std::string(system_python) + " " + script + " --self-test", output), 0) << output;
   EXPECT_NE(output.find("passed"), std::string::npos) << output;
 }
+}  // namespace
+
+TEST(OrientationStudy, MeansIntervalsAndPairedDifferences) { expect_self_test_passes("orientation_study.py"); }
+
+TEST(ContactEpisodes, FreeFlightSeparatesEpisodes) { expect_self_test_passes("contact_episodes.py"); }
