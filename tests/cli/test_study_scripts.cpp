@@ -1,3 +1,4 @@
+// The self-tests of the study scripts, each on constructed data whose answer is known by hand.
 // scripts/orientation_study.py (issue 16, docs/validation.md section 5): per-spacing means and 95 %
 // intervals over the same orientations, and the paired differences between spacings, on constructed
 // tables whose figures are known by hand (the script's --self-test: means 2e-3 and 3e-3 of three
@@ -6,6 +7,9 @@
 // average, one lower in the fine folder). scripts/contact_episodes.py, which reads those series:
 // a contact with a chatter gap shorter than the free flight that ends an episode is one episode,
 // with a shorter flight two; the state at an episode's end is the first sample without a pair.
+// scripts/pressure_noise.py (docs/energy.md 2b): a linear pressure has no noise inside a lattice, an
+// odd-even pattern almost its whole amplitude, the measure is linear, and its cell list finds the
+// pairs a brute-force search finds.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -30,3 +34,5 @@ void expect_self_test_passes(const std::string& name) {
 TEST(OrientationStudy, MeansIntervalsAndPairedDifferences) { expect_self_test_passes("orientation_study.py"); }
 
 TEST(ContactEpisodes, FreeFlightSeparatesEpisodes) { expect_self_test_passes("contact_episodes.py"); }
+
+TEST(PressureNoise, LinearFieldsAreQuietOddEvenPatternsAreNot) { expect_self_test_passes("pressure_noise.py"); }
