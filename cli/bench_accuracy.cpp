@@ -100,7 +100,8 @@ std::vector<Variant> ladder(const scene::Scene& sc) {
   } else {
     v.push_back({"MLS", "corrections", {with("mls_density")}});
   }
-  if (!stress) v.push_back({"artificial stress", "corrections", {with("artificial_stress")}});
+  if (stress) v.push_back({"no artificial stress", "corrections", {"effects=" + quote_list(without(fx, "artificial_stress"))}});
+  else v.push_back({"artificial stress", "corrections", {with("artificial_stress")}});
   return v;
 }
 

@@ -12,8 +12,9 @@ TEST(VerificationCasesLong, RubberRingsBounceApartWhole) {
 
 // The shipped cases: dx = D0 / 18, to 80 us: the bars have stopped (what is left is their elastic
 // rebound, a few m/s). Against the measured bars of cases/reference/, within what the method
-// achieves at this spacing (docs/energy.md section 4: frictionless, Balsara-switched viscosity, the
-// materials as written). The bounds are those measured, rounded out to the next percent, so
+// achieves at this spacing (docs/energy.md sections 4 and 4c: frictionless, Balsara-switched viscosity,
+// the metal scenes' artificial stress at epsilon 0.1, the materials as written; measured copper +4.6%
+// and +13.6%, aluminium -5.1% and +7.2%). The bounds are those measured, rounded out to the next percent, so
 // that a change for the worse fails; they are not the goal of 3% and 5%, which the
 // extrapolated copper length misses (the foot depends on the wall's friction).
 void expect_measured_taylor(const std::string& scene, const std::string& table, double speed,
@@ -30,19 +31,17 @@ void expect_measured_taylor(const std::string& scene, const std::string& table, 
 }
 
 TEST(VerificationCasesLong, TaylorBarCopperAgainstTheMeasuredBar) {
-  expect_measured_taylor("taylor_bar_copper_3d.toml", "taylor_ofhc_copper.csv", 190.0, 0.05, 0.18);
+  expect_measured_taylor("taylor_bar_copper_3d.toml", "taylor_ofhc_copper.csv", 190.0, 0.05, 0.14);
 }
 
 TEST(VerificationCasesLong, TaylorBarAluminiumAgainstTheMeasuredBar) {
-  expect_measured_taylor("taylor_bar_al6061_3d.toml", "taylor_al6061_t6.csv", 373.0, 0.07, 0.14);
+  expect_measured_taylor("taylor_bar_al6061_3d.toml", "taylor_al6061_t6.csv", 373.0, 0.06, 0.08);
 }
 
 // Kamoulakos's bar against converged finite elements (cases/reference/taylor_kamoulakos.csv,
-// docs/energy.md section 4b), at the shipped spacing L0/75. The length: within 4% with the default
-// switch (measured -3.5%) and 3% with the reconstruction (-1.8%), inside the 7% by which the finite-
-// element codes' own results differ. The foot does not converge (section 4b); its bounds are the
-// measured errors rounded out (+28%, +10%), so that a change for the worse fails and the
-// reconstruction stays the closer of the two.
+// docs/energy.md sections 4b and 4c), at the shipped spacing L0/75. The foot does not converge
+// (section 4b); every bound is the measured error rounded out, so that a change for the worse fails.
+// The length lies inside the 7% by which the finite-element codes' own results differ.
 void expect_kamoulakos(const std::vector<std::string>& overrides, double length_tolerance, double foot_bound) {
   const TaylorRun r = run_taylor(overrides, "taylor_bar_kamoulakos_3d.toml");
   expect_taylor_bar(r, 227.0);
@@ -56,19 +55,20 @@ void expect_kamoulakos(const std::vector<std::string>& overrides, double length_
   EXPECT_LT(foot / foot_ref, 1.0 + foot_bound);
 }
 
-TEST(VerificationCasesLong, KamoulakosBarAgainstFiniteElements) { expect_kamoulakos({}, 0.04, 0.29); }
+const char* const kamoulakos_without_artificial_stress = "effects=[\"elasticity\", \"plasticity\", \"artificial_viscosity\"]";
 
-TEST(VerificationCasesLong, KamoulakosBarWithTheReconstructionViscosity) {
-  expect_kamoulakos({"numerics.viscosity_switch=\"reconstruction\""}, 0.03, 0.11);
+// The scene as written: the artificial stress against the tensile instability (epsilon 0.1, the metal
+// scenes' setting, decisions.md) narrows the foot from +28% to +11.4%, the length -2.8%.
+TEST(VerificationCasesLong, KamoulakosBarAgainstFiniteElements) { expect_kamoulakos({}, 0.03, 0.12); }
+
+// Without it, the default switch alone: length -3.5%, foot +28% (section 4b).
+TEST(VerificationCasesLong, KamoulakosBarWithoutArtificialStress) {
+  expect_kamoulakos({kamoulakos_without_artificial_stress}, 0.04, 0.29);
 }
 
-// The artificial stress against the tensile instability narrows the foot (docs/energy.md section 4c:
-// +28% -> +11.4% at L0/75 with epsilon 0.1, the length -2.8%): the bounds are the measured values
-// rounded out, so that a change that loses the narrowing fails.
-TEST(VerificationCasesLong, KamoulakosBarWithArtificialStress) {
-  expect_kamoulakos({"effects=[\"elasticity\", \"plasticity\", \"artificial_viscosity\", \"artificial_stress\"]",
-                     "numerics.artificial_stress_epsilon=0.1"},
-                    0.03, 0.12);
+// The reconstruction viscosity without the artificial stress: length -1.8%, foot +10% (section 4b).
+TEST(VerificationCasesLong, KamoulakosBarWithTheReconstructionViscosity) {
+  expect_kamoulakos({kamoulakos_without_artificial_stress, "numerics.viscosity_switch=\"reconstruction\""}, 0.03, 0.11);
 }
 
 // Without the artificial stress the tensile instability breaks the rings up (Gray et al. 2001):

@@ -107,12 +107,13 @@ TEST(GoodScenes, ShippedSquareCaseIsTheReadmeCase) {
   EXPECT_EQ(s.target.particle_count, Eigen::Vector3i(120, 50, 1));
   EXPECT_EQ(s.target.top(), 0.0);
   EXPECT_EQ((std::vector<std::string>{"elasticity", "plasticity", "damage", "artificial_viscosity",
-                                      "kernel_gradient_correction", "mls_density"}),
+                                      "kernel_gradient_correction", "mls_density", "artificial_stress"}),
             s.effects);
   const sph::Effects& fx = s.target.model.effects;
   EXPECT_TRUE(fx.elasticity && fx.plasticity && fx.damage && fx.artificial_viscosity &&
-              fx.kernel_gradient_correction && fx.mls_density);
-  EXPECT_FALSE(fx.thermal_softening || fx.artificial_stress || fx.xsph || fx.gravity);
+              fx.kernel_gradient_correction && fx.mls_density && fx.artificial_stress);
+  EXPECT_FALSE(fx.thermal_softening || fx.xsph || fx.gravity);
+  EXPECT_EQ(s.target.model.numerics.artificial_stress_epsilon, 0.1);  // the metal scenes' strength (decisions.md)
   EXPECT_EQ((std::vector<Face>{Face::bottom, Face::left, Face::right}), s.target.clamped);
   const ImpactorSpec& imp = s.impactors[0];
   EXPECT_EQ(imp.name, "steel square");
