@@ -9,7 +9,8 @@
 // with a shorter flight two; the state at an episode's end is the first sample without a pair.
 // scripts/pressure_noise.py (docs/energy.md 2b): a linear pressure has no noise inside a lattice, an
 // odd-even pattern almost its whole amplitude, the measure is linear, and its cell list finds the
-// pairs a brute-force search finds.
+// pairs a brute-force search finds. scripts/sequence_erosion.py: incubation, cumulative and second-half
+// erosion rates of constructed sequences, and the references at their angles.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -36,3 +37,5 @@ TEST(OrientationStudy, MeansIntervalsAndPairedDifferences) { expect_self_test_pa
 TEST(ContactEpisodes, FreeFlightSeparatesEpisodes) { expect_self_test_passes("contact_episodes.py"); }
 
 TEST(PressureNoise, LinearFieldsAreQuietOddEvenPatternsAreNot) { expect_self_test_passes("pressure_noise.py"); }
+
+TEST(SequenceErosion, IncubationAndSteadyRatesOfConstructedSequences) { expect_self_test_passes("sequence_erosion.py"); }
