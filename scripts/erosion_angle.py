@@ -49,6 +49,11 @@ def oka(alpha_deg, hardness_gpa):
     return s ** n1 * (1.0 + hardness_gpa * (1.0 - s)) ** n2
 
 
+def reference_peaks(hardness_gpa):
+    """(Finnie's peak, Oka's peak) over 0.1-90 deg in 0.1 deg steps: each curve is shown over its own peak."""
+    return (max(finnie(a / 10.0) for a in range(1, 901)), max(oka(a / 10.0, hardness_gpa) for a in range(1, 901)))
+
+
 def read_sweep(folder):
     rows = []
     with open(os.path.join(folder, "sweep.csv")) as f:
@@ -122,8 +127,7 @@ def main():
     args = parser.parse_args()
     points = curve(read_sweep(args.sweep))
     peak = max(p["erosion_ratio_mean"] for p in points)
-    finnie_peak = max(finnie(a / 10.0) for a in range(1, 900))
-    oka_peak = max(oka(a / 10.0, args.hardness_gpa) for a in range(1, 901))
+    finnie_peak, oka_peak = reference_peaks(args.hardness_gpa)
     for p in points:
         p["normalised"] = p["erosion_ratio_mean"] / peak if peak > 0 else float("nan")
         p["finnie_normalised"] = finnie(p["impact_angle_deg"]) / finnie_peak

@@ -10,39 +10,32 @@ target strip, compared at the end of the sequence rather than after one impact (
     scripts/sequence_erosion.py seq/a15 seq/a30 seq/a60 seq/a90 [--plot seq/erosion.png]
     scripts/sequence_erosion.py --self-test
 
-Per folder (its sequence.csv): the impact angle, the impacts, the impacts before the first removal
+Per folder (its sequence.h5): the impact angle, the impacts, the impacts before the first removal
 (the incubation), the cumulative eroded mass, and the erosion ratio (eroded mass / impactor mass)
 per impact over the whole sequence and over its second half, the estimate of the steady state
 that erosion tests measure (Oka et al. 2005 report steady-state rates). Normalised by the largest
 second-half rate, beside Finnie's and Oka's curves normalised to their own peaks.
 """
 import argparse
-import csv
 import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from erosion_angle import finnie, oka  # noqa: E402  (the references, one implementation)
-
-
-def column(row, name):
-    """A sequence.csv value by its column name (the header carries the unit: 'x [m]')."""
-    for key, value in row.items():
-        if key == name or key.startswith(name + " ["):
-            return value
-    raise KeyError(name)
+from erosion_angle import finnie, oka, reference_peaks  # noqa: E402  (the references, one implementation)
 
 
 def summarise(folder):
-    with open(os.path.join(folder, "sequence.csv")) as f:
-        rows = list(csv.DictReader(f))
-    if not rows:
-        sys.exit(f"sequence_erosion: {folder}/sequence.csv has no impact")
-    masses = [float(column(r, "eroded_mass")) for r in rows]
-    n = len(rows)
+    import h5py
+    from grit_table import read_columns  # the one reader of grit's column tables
+    with h5py.File(os.path.join(folder, "sequence.h5"), "r") as f:
+        columns, _, _ = read_columns(f)
+    masses = [float(m) for m in columns["eroded_mass"]]
+    if not masses:
+        sys.exit(f"sequence_erosion: {folder}/sequence.h5 has no impact")
+    n = len(masses)
     half = masses[n // 2:]
     first = next((k + 1 for k, m in enumerate(masses) if m > 0.0), None)
-    return {"folder": folder, "angle": float(column(rows[0], "impact_angle_deg")), "impacts": n,
+    return {"folder": folder, "angle": float(columns["impact_angle_deg"][0]), "impacts": n,
             "incubation": (first - 1) if first else n, "cumulative": sum(masses),
             "per_impact": sum(masses) / n, "second_half": sum(half) / len(half),
             "history": [sum(masses[:k + 1]) for k in range(n)]}
@@ -51,8 +44,7 @@ def summarise(folder):
 def table(folders, impactor_mass, hardness_gpa):
     runs = sorted((summarise(f) for f in folders), key=lambda s: s["angle"])
     peak = max(s["second_half"] for s in runs) or 1.0
-    f_peak = max(finnie(a / 10.0) for a in range(1, 901))
-    o_peak = max(oka(a / 10.0, hardness_gpa) for a in range(1, 901))
+    f_peak, o_peak = reference_peaks(hardness_gpa)
     for s in runs:
         s["ratio"], s["ratio_second_half"] = s["per_impact"] / impactor_mass, s["second_half"] / impactor_mass
         s["relative"] = s["second_half"] / peak
@@ -64,15 +56,18 @@ def self_test():
     """Two constructed sequences: 4 impacts at 30 deg removing 0, 0, 1, 3 g/m and 4 at 90 deg removing
     0, 2, 2, 2 g/m: incubation 2 and 1, second-half rates 2 and 2 g/m per impact, cumulative 4 and 6."""
     import tempfile
+    import h5py
     with tempfile.TemporaryDirectory() as tmp:
         folders = []
         for angle, masses in ((30, [0.0, 0.0, 1e-3, 3e-3]), (90, [0.0, 2e-3, 2e-3, 2e-3])):
             d = os.path.join(tmp, f"a{angle}")
             os.makedirs(d)
-            with open(os.path.join(d, "sequence.csv"), "w") as f:
-                f.write("impact [1],impact_angle_deg [deg],eroded_mass [kg/m]\n")
-                for k, m in enumerate(masses):
-                    f.write(f"{k + 1},{angle},{m}\n")
+            with h5py.File(os.path.join(d, "sequence.h5"), "w") as f:  # grit's column table, as grit writes it
+                f.attrs["columns"] = ["impact", "impact_angle_deg", "eroded_mass"]
+                for name, values, unit in (("impact", [1, 2, 3, 4], "1"), ("impact_angle_deg", [float(angle)] * 4, "deg"),
+                                           ("eroded_mass", masses, "kg/m")):
+                    f[name] = values
+                    f[name].attrs["unit"] = unit
             folders.append(d)
         runs = table(folders, 0.2, 1.05)
     a, b = runs
