@@ -39,3 +39,5 @@ TEST(ContactEpisodes, FreeFlightSeparatesEpisodes) { expect_self_test_passes("co
 TEST(PressureNoise, LinearFieldsAreQuietOddEvenPatternsAreNot) { expect_self_test_passes("pressure_noise.py"); }
 
 TEST(SequenceErosion, IncubationAndSteadyRatesOfConstructedSequences) { expect_self_test_passes("sequence_erosion.py"); }
+
+TEST(HeatLocation, BandsSumTheLedgerFieldsTimesTheMasses) { expect_self_test_passes("heat_location.py"); }
