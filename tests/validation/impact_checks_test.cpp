@@ -123,14 +123,23 @@ TEST(SquareOblique, RotationSenseFollowsTheOrientation) {
 }
 
 #if GRIT_VALIDATION_FULL
-TEST(SquareA1, RotationScalesWithSpeed) {
+TEST(SquareA1, RotationScalesWithSpeedAwayFromTheSenseBoundary) {
   // Rigid-plastic dimensional analysis: omega a / V = f(theta, alpha, rho V^2 / sigma_y), and the
-  // last group changes f only weakly (Dong et al. 2017: rotation is set mainly by theta and alpha).
-  // Over V = 30..80 m/s the sense stays, and omega a / V stays within a factor of 1.5. With damage,
-  // read at 100 us (see FractureConvergesWithResolution).
+  // last group changes f only weakly (Dong et al. 2017: rotation is set mainly by theta and alpha),
+  // except where the sense itself is undecided. For theta < 0 at alpha = 46 deg the lowest corner's
+  // moment arm gives a normal impulse a backward moment and an impulse along -V a forward one
+  // (RotationSenseFollowsTheOrientation), so the sense follows the impulse's direction, which the
+  // speed sets: A1's own pose, theta = -15, turns forward at 30 and 51 m/s and backward at 80 (the
+  // scan of docs/validation.md section 1: backward for theta = -15..-3 at 80 m/s, -12 and -3 at 51,
+  // never at 30). At theta = -27 the lowest corner sits at phi = 288 deg: the arm of an impulse along
+  // -V is 1.8 times A1's (|sin(phi + alpha)| 0.44 against 0.24), the normal impulse's 0.6 times (r_x
+  // 0.31 against 0.50), and every speed scanned turns forward; there, over V = 30..80 m/s, the sense
+  // stays and omega a / V stays within a factor of 1.5 (measured 1.13). With damage, read at 100 us
+  // (see FractureConvergesWithResolution).
   std::vector<double> scaled;
   for (const double v : {30.0, 51.0, 80.0}) {
-    const Summary s = run(square_case(), {"impactor.0.speed=" + std::to_string(v), "end={time=100e-6}"}, false);
+    const Summary s = run(square_case(), {"impactor.0.speed=" + std::to_string(v), "impactor.0.theta_deg=-27.0",
+                                          "end={time=100e-6}"}, false);
     EXPECT_LT(omega(s), 0.0) << v;
     scaled.push_back(omega(s) * 4.78e-3 / v);
   }
@@ -142,25 +151,26 @@ TEST(SquareA1, RotationScalesWithSpeed) {
 double relative_change(double a, double b) { return std::abs(a - b) / std::max(std::abs(a), std::abs(b)); }
 
 TEST(SquareA1, FractureConvergesWithResolution) {
-  // dx = 125, 100, 62.5, 50 um (each divides the 12 x 5 mm target), damage with the fracture-energy law
-  // as the material writes it, all read at t = 100 us: a fragment riding on the square keeps touching
-  // it to 90-100 us, so runs ended by after_contact would compare different instants.
-  // A regression guard of the study in docs/validation.md section 5, not a proof of convergence: with the
-  // artificial stress of the metal scenes (epsilon 0.1, decisions.md) the crater depth agrees within 10 %
-  // between 62.5 and 50 um (measured 1.4 %) and the rebound speed within 3 % (2.2 %), the goals;
-  // omega within 6 % (4.3 %: the goal of 3 % is missed). The eroded mass of one orientation is not
-  // compared: whether a chip tears off by 100 us is a threshold event (without the artificial stress 4
-  // particles at 62.5 um, 165 at 50 um; with it 5 and 3); its convergence is measured on orientation
-  // means (scripts/orientation_study.py).
+  // dx = 62.5, 50, 40 um (each divides the 12 x 5 mm target), damage with the fracture-energy law as
+  // the material writes it, all read at t = 100 us: a fragment riding on the square keeps touching it
+  // to 90-100 us, so runs ended by after_contact would compare different instants. With the
+  // artificial stress of the metal scenes (epsilon 0.1, decisions.md) the goals hold between
+  // the two finest (docs/validation.md section 5, measured: depth 3.2 %, eroded mass 6.3 %, omega
+  // 2.6 %, rebound speed 2.6 %), and omega's change shrinks from the pair before (4.3 %). The eroded
+  // mass is a few particles off the lip at each spacing (3 and 5): the bound says that no chip tears
+  // off at one spacing and holds at the other; a single pose's chip is a threshold event, whose
+  // convergence is measured on orientation means (scripts/orientation_study.py).
   std::vector<Summary> runs;
-  for (const char* dx : {"125e-6", "100e-6", "62.5e-6", "50e-6"})
+  for (const char* dx : {"62.5e-6", "50e-6", "40e-6"})
     runs.push_back(run(square_case(), {std::string("target.resolution=") + dx, "end={time=100e-6}"}, false));
-  const Summary& a = runs[2];
-  const Summary& b = runs[3];
+  const Summary& a = runs[1];
+  const Summary& b = runs[2];
   EXPECT_LT(relative_change(a.crater.depth, b.crater.depth), 0.10);
+  EXPECT_LT(relative_change(a.eroded_mass, b.eroded_mass), 0.20);
   EXPECT_LT(relative_change(a.impactors[0].rebound_speed, b.impactors[0].rebound_speed), 0.03);
-  EXPECT_LT(relative_change(omega(a), omega(b)), 0.06);
-  EXPECT_GT(b.eroded_mass, 0.0) << "the finest run cuts a chip";
+  EXPECT_LT(relative_change(omega(a), omega(b)), 0.03);
+  EXPECT_LT(relative_change(omega(a), omega(b)), relative_change(omega(runs[0]), omega(a))) << "omega converges";
+  EXPECT_GT(b.eroded_mass, 0.0) << "the finest run erodes";
 }
 
 TEST(RhombusCopper, CutConvergesWithResolution) {
