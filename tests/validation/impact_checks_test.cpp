@@ -174,21 +174,22 @@ TEST(SquareA1, FractureConvergesWithResolution) {
 }
 
 TEST(RhombusCopper, CutConvergesWithResolution) {
-  // dx = 125, 100, 62.5, 50 um (each divides the 14 x 5 mm target), read at 100 us. Copper's Johnson-
-  // Cook criterion is never met here (eps_f = 5.4 in shear): no work of fracture at any spacing, the
-  // study tests the ploughing cut. Two finest, with the metal scenes' artificial stress and the MLS
-  // filter of docs/energy.md 2b: depth within 10 % (goal; measured 6.3 %), rebound speed and omega within
-  // 4 % (measured 3.4 % and 3.3 %; the goal of 3 % is missed). Eroded mass is not compared: nothing
-  // erodes at any spacing now, one particle squeezed off the lip did before (docs/validation.md section 2).
+  // dx = 62.5, 50, 40 um (each divides the 14 x 5 mm target), read at 100 us. Copper's Johnson-Cook
+  // criterion is never met here (eps_f = 5.4 in shear): no work of fracture at any spacing, the study
+  // tests the ploughing cut. With the metal scenes' artificial stress and the MLS filter of
+  // docs/energy.md 2b the goals hold between the two finest (docs/validation.md section 2,
+  // measured: depth 3.5 %, rebound speed 0.8 %, omega 2.5 %), and omega's change shrinks from the
+  // pair before (3.3 %). Eroded mass is not compared: nothing erodes at any spacing.
   std::vector<Summary> runs;
-  for (const char* dx : {"125e-6", "100e-6", "62.5e-6", "50e-6"})
+  for (const char* dx : {"62.5e-6", "50e-6", "40e-6"})
     runs.push_back(run(rhombus_case(), {std::string("target.resolution=") + dx, "end={time=100e-6}"}, false));
   for (const Summary& s : runs) EXPECT_EQ(s.energy.target.fracture_energy, 0.0) << "copper does not fracture here";
-  const Summary& a = runs[2];
-  const Summary& b = runs[3];
+  const Summary& a = runs[1];
+  const Summary& b = runs[2];
   EXPECT_LT(relative_change(a.crater.depth, b.crater.depth), 0.10);
-  EXPECT_LT(relative_change(a.impactors[0].rebound_speed, b.impactors[0].rebound_speed), 0.04);
-  EXPECT_LT(relative_change(omega(a), omega(b)), 0.04);
+  EXPECT_LT(relative_change(a.impactors[0].rebound_speed, b.impactors[0].rebound_speed), 0.03);
+  EXPECT_LT(relative_change(omega(a), omega(b)), 0.03);
+  EXPECT_LT(relative_change(omega(a), omega(b)), relative_change(omega(runs[0]), omega(a))) << "omega converges";
 }
 #endif
 
