@@ -143,7 +143,7 @@ void advance_deviatoric_stress(Particles<D>& p, const Elasticity& elastic, doubl
 }
 
 template <int D>
-void return_to_yield_surface(Particles<D>& p, const Material& material) {
+void return_to_yield_surface(Particles<D>& p, const Material& material, double dt) {
   const std::size_t n = p.size();
   const double G = material.elastic.shear_modulus();
   const bool softens = !p.damage.empty() && material.damage.softens();
@@ -156,7 +156,7 @@ void return_to_yield_surface(Particles<D>& p, const Material& material) {
     Eigen::Matrix3d s = full_deviator(p, i);
     const double strength = softens ? material.damage.strength_fraction(p.damage[i]) : 1.0;
     const PlasticReturn r =
-        radial_return(s, p.plastic_strain[i], rate, temperature_of(p, i, material), material.flow, G, strength);
+        radial_return(s, p.plastic_strain[i], rate, temperature_of(p, i, material), material.flow, G, strength, dt);
     if (!r.yielded) continue;
     store_deviator(p, i, s);
     p.plastic_strain[i] += r.plastic_strain_increment;
@@ -198,11 +198,14 @@ void enter_failed_state(Particles<D>& p, std::size_t i, const Material& material
 }  // namespace
 
 template <int D>
-void accumulate_damage(Particles<D>& p, const Material& material, double particle_size, NonlocalAverage<D>* nonlocal) {
+void accumulate_damage(Particles<D>& p, const Material& material, double particle_size, double dt,
+                       NonlocalAverage<D>* nonlocal) {
   const std::size_t n = p.size();
   const JohnsonCookDamage& law = material.damage;
   const bool softens = law.softens();
+  const bool plastic_rate = material.flow.rate_measure == JohnsonCookFlow::RateMeasure::plastic;
   const auto strain_rate_of = [&](std::size_t i) {
+    if (plastic_rate) return p.plastic_strain_increment[i] / dt;
     const Eigen::Matrix3d L = full_tensor<D>(p.velocity_gradient[i]);
     return equivalent_strain_rate(0.5 * (L + L.transpose()));
   };
@@ -269,9 +272,9 @@ void compute_artificial_stress(Particles<D>& p, double epsilon) {
   template void book_density_reset<D>(Particles<D>&, const std::vector<double>&, const Material&); \
   template void zero_pressure_densities<D>(const Particles<D>&, const Material&, std::vector<double>&); \
   template void advance_deviatoric_stress<D>(Particles<D>&, const Elasticity&, double);  \
-  template void return_to_yield_surface<D>(Particles<D>&, const Material&);         \
+  template void return_to_yield_surface<D>(Particles<D>&, const Material&, double);         \
   template void heat_adiabatically<D>(Particles<D>&, const Material&);             \
-  template void accumulate_damage<D>(Particles<D>&, const Material&, double, NonlocalAverage<D>*); \
+  template void accumulate_damage<D>(Particles<D>&, const Material&, double, double, NonlocalAverage<D>*); \
   template void compute_artificial_stress<D>(Particles<D>&, double);
 GRIT_INSTANTIATE(2)
 GRIT_INSTANTIATE(3)

@@ -33,9 +33,10 @@ template <int D>
 void advance_deviatoric_stress(Particles<D>& p, const Elasticity& elastic, double dt);
 
 // J2 radial return onto the flow stress (times 1 - D for a softening particle); accumulates plastic
-// strain, and the work: plastic work, or, once the particle softens, the work of fracture.
+// strain, and the work: plastic work, or, once the particle softens, the work of fracture. dt [s] is
+// the step's, for a rate law that reads the plastic strain rate (JohnsonCookFlow::rate_measure).
 template <int D>
-void return_to_yield_surface(Particles<D>& p, const Material& material);
+void return_to_yield_surface(Particles<D>& p, const Material& material, double dt);
 
 // T += chi sigma_y depsp / (rho cp).
 template <int D>
@@ -45,8 +46,10 @@ void heat_adiabatically(Particles<D>& p, const Material& material);
 // increments averaged over the material's nonlocal radius by `nonlocal`, which must then be built;
 // nullptr: local), and past 1 D += sigma_y depsp L / (2 G_f) with L = particle_size [m]. At D >= 1
 // the particle has failed: it loses its deviatoric stress and enters the held state (damage.hpp).
+// The criterion's rate is the flow's measure: depsp/dt with rate_measure = plastic (dt > 0), else
+// the total equivalent strain rate.
 template <int D>
-void accumulate_damage(Particles<D>& p, const Material& material, double particle_size,
+void accumulate_damage(Particles<D>& p, const Material& material, double particle_size, double dt,
                        NonlocalAverage<D>* nonlocal = nullptr);
 
 // R_i of Gray, Monaghan & Swift (2001) from the total in-plane stress.

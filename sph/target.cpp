@@ -198,11 +198,12 @@ void Target<D>::advance(double dt) {
   });
   if (fx.elasticity)
     timers_.time(Stage::deviatoric_stress, [&] { advance_deviatoric_stress(p, model_.material.elastic, dt); });
-  if (fx.plasticity) timers_.time(Stage::plasticity, [&] { return_to_yield_surface(p, model_.material); });
+  if (fx.plasticity) timers_.time(Stage::plasticity, [&] { return_to_yield_surface(p, model_.material, dt); });
   if (fx.thermal_softening) timers_.time(Stage::adiabatic_heating, [&] { heat_adiabatically(p, model_.material); });
   if (fx.damage)
     timers_.time(Stage::damage, [&] {
-      accumulate_damage(p, model_.material, model_.numerics.particle_spacing, nonlocal_damage() ? &nonlocal_ : nullptr);
+      accumulate_damage(p, model_.material, model_.numerics.particle_spacing, dt,
+                        nonlocal_damage() ? &nonlocal_ : nullptr);
     });
   time_ += dt;
   ++steps_;

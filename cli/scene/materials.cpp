@@ -205,6 +205,8 @@ ResolvedMaterial resolve_material(const MaterialSources& s, const sph::Effects& 
   m.flow.rate_law = rate_law == "johnson_cook"     ? sph::JohnsonCookFlow::RateLaw::johnson_cook
                     : rate_law == "cowper_symonds" ? sph::JohnsonCookFlow::RateLaw::cowper_symonds
                                                    : sph::JohnsonCookFlow::RateLaw::none;
+  m.flow.rate_measure = string("flow.rate_measure") == "plastic" ? sph::JohnsonCookFlow::RateMeasure::plastic
+                                                                  : sph::JohnsonCookFlow::RateMeasure::total;
   m.flow.cowper_symonds_D = real("flow.cowper_symonds_D", 0.0);
   m.flow.cowper_symonds_q = real("flow.cowper_symonds_q", 0.0);
   m.flow.thermal_softening = effects.thermal_softening;

@@ -234,6 +234,12 @@ void target_keys(std::vector<KeySpec>& s) {
           .one_of({"johnson_cook", "cowper_symonds", "none"})
           .with({"plasticity"})
           .doc("Strain-rate factor: 1 + C ln(epsdot/epsdot0), 1 + (epsdot/D)^(1/q), or 1."));
+  add(Key("material.flow.rate_measure", T::string)
+          .def("\"total\"")
+          .one_of({"plastic", "total"})
+          .with({"plasticity"})
+          .doc("The strain rate the rate factor (and the damage criterion's D4) reads: the plastic "
+               "strain rate of the step, as Johnson & Cook define it, or the total equivalent strain rate."));
   add(Key("material.flow.cowper_symonds_D", T::real)
           .unit("1/s")
           .optional("required with rate_law = \"cowper_symonds\"")

@@ -28,6 +28,11 @@ struct JohnsonCookFlow {
   double cowper_symonds_D = 0.0;  // D [1/s] (required when rate_law = cowper_symonds)
   double cowper_symonds_q = 0.0;  // q [-]   (required when rate_law = cowper_symonds)
   bool thermal_softening = false;  // the method switches it on only when the scene asks for it
+  // Which equivalent strain rate the rate factor reads. Johnson & Cook (1983) define their
+  // epsdot* as the dimensionless *plastic* strain rate, and their C is fitted to it; the total rate
+  // (elastic part included) is what many explicit codes use instead (LS-DYNA's MAT_015 with VP = 0).
+  // With the plastic rate the return solves for depsp and its rate depsp/dt together (radial_return).
+  enum class RateMeasure { total, plastic } rate_measure = RateMeasure::total;
 
   // A + B epsp^n (or A when strain_hardening is off) [Pa]. Negative round-off in epsp is read as 0.
   [[nodiscard]] double hardening(double plastic_strain) const noexcept {
@@ -35,7 +40,8 @@ struct JohnsonCookFlow {
     return A + B * std::pow(std::max(plastic_strain, 0.0), n);
   }
 
-  // Multiplicative strain-rate factor [-]; epsdot is the equivalent strain rate [1/s] (>= 0).
+  // Multiplicative strain-rate factor [-]; epsdot is the equivalent strain rate [1/s] (>= 0) of the
+  // rate_measure.
   [[nodiscard]] double rate_factor(double equivalent_strain_rate) const noexcept {
     switch (rate_law) {
       case RateLaw::johnson_cook:
@@ -46,6 +52,21 @@ struct JohnsonCookFlow {
         break;
     }
     return 1.0;
+  }
+
+  // d(rate_factor)/d(epsdot) times epsdot [-]: the factor's logarithmic slope, finite wherever the
+  // factor is (0 below the JC reference rate; the Cowper-Symonds slope at epsdot -> 0 is 0 times it).
+  [[nodiscard]] double rate_factor_log_slope(double equivalent_strain_rate) const noexcept {
+    switch (rate_law) {
+      case RateLaw::johnson_cook:
+        return equivalent_strain_rate > reference_strain_rate ? C : 0.0;
+      case RateLaw::cowper_symonds:
+        return std::pow(std::max(equivalent_strain_rate, 0.0) / cowper_symonds_D, 1.0 / cowper_symonds_q) /
+               cowper_symonds_q;
+      case RateLaw::none:
+        break;
+    }
+    return 0.0;
   }
 
   // Multiplicative thermal-softening factor 1 - T*^m [-]; 1 when thermal_softening is off.

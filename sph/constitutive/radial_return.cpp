@@ -56,4 +56,56 @@ PlasticReturn plastic_correction(Eigen::Matrix3d& deviatoric_stress, double tria
   return {d, yield, true};
 }
 
+PlasticReturn viscoplastic_correction(Eigen::Matrix3d& deviatoric_stress, double trial_equivalent_stress,
+                                      double initial_flow_stress, double plastic_strain, double temperature,
+                                      const JohnsonCookFlow& flow, double shear_modulus, double strength_fraction,
+                                      double time_step) noexcept {
+  const double q = trial_equivalent_stress;
+  const double epsp0 = std::max(plastic_strain, 0.0);
+  const double three_g = 3.0 * shear_modulus;
+  const double explicit_increment = (q - initial_flow_stress) / three_g;  // the root at zero rate sensitivity
+  const double thermal = strength_fraction * flow.thermal_factor(temperature);
+  if (thermal == 0.0 || !(time_step > 0.0)) {
+    deviatoric_stress *= initial_flow_stress / q;
+    return {explicit_increment, initial_flow_stress, true};
+  }
+  const double inv_dt = 1.0 / time_step;
+  const bool hardens = flow.strain_hardening && flow.B != 0.0;
+
+  // f(d) = q - 3G d - thermal H(epsp0 + d) R(d / dt): H and R non-decreasing, so f decreases strictly,
+  // f(0) > 0 >= f(explicit_increment) (R(0) = 1 for both laws, and H(epsp0 + d) R >= H(epsp0)).
+  constexpr double residual_tolerance = 4.0 * std::numeric_limits<double>::epsilon();
+  double lo = 0.0;
+  double hi = explicit_increment;
+  double d = explicit_increment;
+  double yield = initial_flow_stress;
+  for (int iteration = 0; iteration < radial_return_max_iterations; ++iteration) {
+    const double x = epsp0 + d;
+    const double power = hardens ? flow.B * std::pow(x, flow.n) : 0.0;
+    const double hardening = hardens ? flow.A + power : flow.hardening(x);
+    const double rate = d * inv_dt;
+    const double factor = flow.rate_factor(rate);
+    yield = thermal * hardening * factor;
+    const double f = q - three_g * d - yield;
+    if (f > 0.0) {
+      lo = d;
+    } else if (f < 0.0) {
+      hi = d;
+    }
+    if (std::abs(f) <= residual_tolerance * q) break;
+    // d sigma_y / d d = thermal [H'(x) R + H R'(rate) / dt], with R'(rate) / dt = (rate R') / d.
+    const double slope = three_g + thermal * ((hardens ? flow.n * power / x : 0.0) * factor +
+                                              hardening * flow.rate_factor_log_slope(rate) / d);
+    double next = d + f / slope;
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    const bool converged = std::abs(next - d) <= radial_return_relative_tolerance * next;
+    d = next;
+    if (converged || hi - lo <= radial_return_relative_tolerance * hi) break;
+  }
+
+  yield = thermal * flow.hardening(epsp0 + d) * flow.rate_factor(d * inv_dt);
+  deviatoric_stress *= yield / q;
+  return {d, yield, true};
+}
+
 }  // namespace grit::sph::detail

@@ -10,6 +10,12 @@
 // only the starting guess and the bracket. Perfectly plastic (strain_hardening off or B = 0) is that
 // closed form, exact in one step.
 // A softened particle (damage with the fracture_energy law) returns onto strength_fraction * sigma_y.
+//
+// With flow.rate_measure = plastic the rate in sigma_y is the plastic strain rate depsp/dt of this very
+// step (Johnson & Cook's definition of their rate), so the yield test reads the static surface
+// (rate factor 1 at zero plastic rate) and the return solves
+//     q - 3 G depsp = sigma_y(epsp + depsp, depsp / dt)
+// on the same bracket: f stays strictly decreasing because sigma_y is non-decreasing in its rate too.
 
 #include <Eigen/Core>
 
@@ -35,20 +41,31 @@ PlasticReturn plastic_correction(Eigen::Matrix3d& deviatoric_stress, double tria
                                  double initial_flow_stress, double plastic_strain, double equivalent_strain_rate,
                                  double temperature, const JohnsonCookFlow& flow, double shear_modulus,
                                  double strength_fraction) noexcept;
+// The same with the rate depsp/dt solved for (flow.rate_measure = plastic); time_step > 0.
+PlasticReturn viscoplastic_correction(Eigen::Matrix3d& deviatoric_stress, double trial_equivalent_stress,
+                                      double initial_flow_stress, double plastic_strain, double temperature,
+                                      const JohnsonCookFlow& flow, double shear_modulus, double strength_fraction,
+                                      double time_step) noexcept;
 }  // namespace detail
 
 // deviatoric_stress: trial deviator [Pa] in, returned deviator out; plastic_strain: epsp at the start of
-// the step [-]; equivalent_strain_rate [1/s] and temperature [K] are held fixed during the return;
-// shear_modulus G [Pa] > 0. The caller adds plastic_strain_increment to its epsp and, if it tracks
+// the step [-]; equivalent_strain_rate [1/s] (the total rate; read only with flow.rate_measure = total)
+// and temperature [K] are held fixed during the return; shear_modulus G [Pa] > 0; time_step dt [s] > 0
+// (read only with flow.rate_measure = plastic). The caller adds plastic_strain_increment to its epsp and, if it tracks
 // temperature, heats with temperature_increment(flow_stress, plastic_strain_increment, ...).
 // strength_fraction in (0, 1] scales the yield surface (1: undamaged); flow_stress is the scaled one.
 [[nodiscard]] inline PlasticReturn radial_return(Eigen::Matrix3d& deviatoric_stress, double plastic_strain,
                                                  double equivalent_strain_rate, double temperature,
                                                  const JohnsonCookFlow& flow, double shear_modulus,
-                                                 double strength_fraction = 1.0) noexcept {
+                                                 double strength_fraction = 1.0, double time_step = 0.0) noexcept {
   const double q = von_mises(deviatoric_stress);
-  const double yield = strength_fraction * flow.flow_stress(plastic_strain, equivalent_strain_rate, temperature);
+  const bool plastic_rate = flow.rate_measure == JohnsonCookFlow::RateMeasure::plastic;
+  const double yield =
+      strength_fraction * flow.flow_stress(plastic_strain, plastic_rate ? 0.0 : equivalent_strain_rate, temperature);
   if (!(q > yield)) return {0.0, yield, false};
+  if (plastic_rate)
+    return detail::viscoplastic_correction(deviatoric_stress, q, yield, plastic_strain, temperature, flow,
+                                           shear_modulus, strength_fraction, time_step);
   return detail::plastic_correction(deviatoric_stress, q, yield, plastic_strain, equivalent_strain_rate, temperature,
                                     flow, shear_modulus, strength_fraction);
 }

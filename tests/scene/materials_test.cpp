@@ -32,6 +32,7 @@ void expect_same_material(const sph::Material& a, const sph::Material& b) {
   EXPECT_EQ(a.flow.melt_temperature, b.flow.melt_temperature);
   EXPECT_EQ(a.flow.strain_hardening, b.flow.strain_hardening);
   EXPECT_EQ(a.flow.rate_law, b.flow.rate_law);
+  EXPECT_EQ(a.flow.rate_measure, b.flow.rate_measure);
   EXPECT_EQ(a.flow.cowper_symonds_D, b.flow.cowper_symonds_D);
   EXPECT_EQ(a.flow.cowper_symonds_q, b.flow.cowper_symonds_q);
   EXPECT_EQ(a.damage.evolution, b.damage.evolution);
@@ -105,6 +106,14 @@ TEST(SceneMaterials, CowperSymondsNeedsDAndQ) {
   const Scene s = load(kMinimal, {"target.material={ base = \"al6061_t6\", flow = { rate_law = \"cowper_symonds\" } }"});
   EXPECT_EQ(s.target.model.material.flow.rate_law, sph::JohnsonCookFlow::RateLaw::cowper_symonds);
   EXPECT_EQ(s.target.model.material.flow.cowper_symonds_D, 6500.0);
+}
+
+TEST(SceneMaterials, RateMeasureDefaultsToTheTotalRateAndTakesThePlasticOne) {
+  EXPECT_EQ(load(kMinimal).target.model.material.flow.rate_measure, sph::JohnsonCookFlow::RateMeasure::total);
+  const Scene s = load(kMinimal, {"target.material.flow.rate_measure=\"plastic\""});
+  EXPECT_EQ(s.target.model.material.flow.rate_measure, sph::JohnsonCookFlow::RateMeasure::plastic);
+  EXPECT_CONTAINS(scene_error(kMinimal, {"target.material.flow.rate_measure=\"elastic\""}),
+                  "target.material.flow.rate_measure");
 }
 
 TEST(SceneMaterials, MeltBelowRoomTemperatureIsAnErrorWhereUsed) {

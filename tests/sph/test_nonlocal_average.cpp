@@ -124,10 +124,10 @@ TEST(NonlocalDamage, UniformFlowSumsWhatTheLocalCriterionSums) {
     p->damage_initiation.assign(n, 0.0);
     p->temperature.assign(n, 293.0);
   }
-  accumulate_damage(local, m, dx);
+  accumulate_damage(local, m, dx, 1e-8);
   NonlocalAverage<2> avg;
   avg.build(nonlocal.position, m.damage.nonlocal_radius, 0.0);
-  accumulate_damage(nonlocal, m, dx, &avg);
+  accumulate_damage(nonlocal, m, dx, 1e-8, &avg);
   const double expected = local.damage_initiation[0];
   ASSERT_GT(expected, 0.0);
   for (std::size_t i = 0; i < local.size(); ++i) {
@@ -157,12 +157,12 @@ TEST(NonlocalDamage, OneFlowingParticleSpreadsItsIncrementOverTheRadius) {
   p.damage_initiation.assign(n, 0.0);
   p.temperature.assign(n, 293.0);
   Particles<2> q = p;
-  accumulate_damage(q, m, dx);  // local
+  accumulate_damage(q, m, dx, 1e-8);  // local
   const double own = q.damage_initiation[c];
   ASSERT_GT(own, 0.0);
   NonlocalAverage<2> avg;
   avg.build(p.position, R, 0.0);
-  accumulate_damage(p, m, dx, &avg);
+  accumulate_damage(p, m, dx, 1e-8, &avg);
   double weights = 0.0;  // sum over the disc of w (equal volumes)
   for (std::size_t j = 0; j < n; ++j) weights += bell_weight(p.position[j].squaredNorm(), R * R);
   EXPECT_NEAR(p.damage_initiation[c], own / weights, 1e-12 * own);

@@ -42,8 +42,8 @@ ShearHistory shear_to_failure(const Material& material, double particle_size, do
   for (int step = 0; step < 2000000 && !p.failed(0); ++step) {
     const double before = p.damage[0];
     advance_deviatoric_stress(p, material.elastic, dt);
-    return_to_yield_surface(p, material);
-    accumulate_damage(p, material, particle_size);
+    return_to_yield_surface(p, material, dt);
+    accumulate_damage(p, material, particle_size, dt);
     h.largest_damage_step = std::max(h.largest_damage_step, p.damage[0] - before);
     if (material.damage.softens()) {
       if (p.damage[0] > 0.0 && h.initiation_strain < 0.0) h.softened_before_initiation = true;
@@ -152,7 +152,7 @@ TEST(SofteningDamage, AParticleFailsIntoTheHeldStateAtOnce) {
   p.fracture_energy.assign(1, 0.0);
   p.damage_initiation.assign(1, 1.5);
   p.pressure.assign(1, -3e7);  // the softening particle's tension, before it failed
-  accumulate_damage(p, m, dx);
+  accumulate_damage(p, m, dx, 1e-8);
   ASSERT_TRUE(p.failed(0));
   const double held = std::visit([&](const auto& eos) { return eos.zero_pressure_density(e); }, m.eos);
   EXPECT_GT(held, 0.97 * rho0) << "rho0 (1 - Gamma0 e / C0^2) to first order";

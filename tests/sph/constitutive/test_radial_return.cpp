@@ -19,6 +19,7 @@ using grit::sph::PlasticReturn;
 using grit::sph::radial_return;
 using grit::sph::von_mises;
 using RateLaw = JohnsonCookFlow::RateLaw;
+using RateMeasure = JohnsonCookFlow::RateMeasure;
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 const double kShearModulus = grit::sph::al6061_t6().elastic.shear_modulus();  // Al6061-T6, E/(2(1+nu)), 25.9 GPa
@@ -211,6 +212,115 @@ TEST(RadialReturn, InfiniteInitialSlopeAndZeroStrengthDoNotBreak) {
   EXPECT_EQ(r.flow_stress, 0.0);
   EXPECT_EQ(molten.norm(), 0.0);
   EXPECT_NEAR(r.plastic_strain_increment, 1e8 / (3.0 * kShearModulus), 8 * kEps * 1.3e-3);
+}
+
+// --- The plastic strain rate as the rate measure (Johnson & Cook's definition). ---
+
+// The root of q - 3G d = sigma_y(epsp + d, d / dt) by plain bisection on [0, q / 3G]: an independent
+// solver for the return's Newton iteration.
+double bisected_increment(double q, double epsp, double dt, double temperature, const JohnsonCookFlow& flow) {
+  double lo = 0.0, hi = q / (3.0 * kShearModulus);
+  for (int k = 0; k < 200; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    const double f = q - 3.0 * kShearModulus * mid - flow.flow_stress(epsp + mid, mid / dt, temperature);
+    (f > 0.0 ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+// With the plastic rate the yield test reads the static surface, and the return lands on
+// sigma_y(epsp + d, d / dt), the root an independent bisection finds: JC and Cowper-Symonds, with
+// hardening and heat. Tolerance: the solver's relative 1e-12 on d (the residual's slope is 3G + H + the
+// rate term's, within 10 (3G) here), plus the scaling's ulps.
+TEST(RadialReturnPlasticRate, LandsOnTheRateDependentSurfaceAtItsOwnRate) {
+  std::mt19937_64 rng(17);
+  for (const RateLaw law : {RateLaw::johnson_cook, RateLaw::cowper_symonds}) {
+    JohnsonCookFlow flow = aluminium();
+    flow.rate_law = law;
+    flow.C = 0.05;  // a rate effect larger than the alloy's, so that a wrong rate shows
+    flow.rate_measure = RateMeasure::plastic;
+    for (const double dt : {1e-9, 1e-7}) {
+      for (const double q_trial : {340e6, 600e6, 2e9}) {
+        Matrix3d s = random_deviator(rng, q_trial);
+        const double q = von_mises(s);
+        const PlasticReturn r = radial_return(s, 0.05, 1e9, 400.0, flow, kShearModulus, 1.0, dt);
+        ASSERT_TRUE(r.yielded);
+        const double d = bisected_increment(q, 0.05, dt, 400.0, flow);
+        EXPECT_NEAR(r.plastic_strain_increment, d, 1e-11 * d) << "dt " << dt << " q " << q_trial;
+        const double expected = flow.flow_stress(0.05 + r.plastic_strain_increment, r.plastic_strain_increment / dt, 400.0);
+        EXPECT_NEAR(von_mises(s), expected, 16 * kEps * expected);
+        EXPECT_NEAR(r.flow_stress, expected, 8 * kEps * expected);
+      }
+    }
+  }
+}
+
+// The static surface decides yield: a trial between sigma_y(epsp) and sigma_y at the total rate given
+// yields under the plastic measure and not under the total one; below the static surface neither does.
+TEST(RadialReturnPlasticRate, YieldTestReadsTheStaticSurface) {
+  JohnsonCookFlow flow = aluminium();
+  flow.thermal_softening = false;
+  const double static_yield = flow.flow_stress(0.1, 0.0, 293.0);
+  const double rate = 1e5;
+  const double dynamic_yield = flow.flow_stress(0.1, rate, 293.0);
+  ASSERT_GT(dynamic_yield, static_yield * (1.0 + 1e-3));
+  std::mt19937_64 rng(23);
+  const Matrix3d between = random_deviator(rng, 0.5 * (static_yield + dynamic_yield));
+  Matrix3d total = between, plastic = between;
+  EXPECT_FALSE(radial_return(total, 0.1, rate, 293.0, flow, kShearModulus).yielded);
+  flow.rate_measure = RateMeasure::plastic;
+  EXPECT_TRUE(radial_return(plastic, 0.1, rate, 293.0, flow, kShearModulus, 1.0, 1e-8).yielded);
+  Matrix3d below = random_deviator(rng, 0.999 * static_yield);
+  const Matrix3d before = below;
+  EXPECT_FALSE(radial_return(below, 0.1, rate, 293.0, flow, kShearModulus, 1.0, 1e-8).yielded);
+  EXPECT_EQ(below, before);
+}
+
+// Steady shear at a constant rate: the elastic rate dies out, the plastic rate becomes the total
+// equivalent rate gamma_dot / sqrt(3), and the flow stress A (1 + C ln(rate)) of both measures (perfectly
+// plastic, so the steady state is that value exactly; the transient relaxes geometrically).
+TEST(RadialReturnPlasticRate, SteadyShearFlowsAtTheTotalRate) {
+  JohnsonCookFlow flow = aluminium();
+  flow.strain_hardening = false;
+  flow.thermal_softening = false;
+  flow.C = 0.05;
+  flow.rate_measure = RateMeasure::plastic;
+  const double shear_rate = 2e4, dt = 1e-8;
+  const double equivalent_rate = shear_rate / std::sqrt(3.0);
+  Matrix3d s = Matrix3d::Zero();
+  double epsp = 0.0, first_yield = -1.0;
+  for (int step = 0; step < 4000; ++step) {
+    s(0, 1) += kShearModulus * shear_rate * dt;  // 2 G dt D_xy, D_xy = gamma_dot / 2
+    s(1, 0) = s(0, 1);
+    const PlasticReturn r = radial_return(s, epsp, equivalent_rate, 293.0, flow, kShearModulus, 1.0, dt);
+    epsp += r.plastic_strain_increment;
+    if (r.yielded && first_yield < 0.0) first_yield = von_mises(s);
+  }
+  const double steady = 324e6 * (1.0 + 0.05 * std::log(equivalent_rate));
+  EXPECT_NEAR(von_mises(s), steady, 1e-9 * steady);
+  // The first yield is at the static surface (within one step's elastic increment), not the dynamic one.
+  EXPECT_LT(first_yield, 324e6 + 3.0 * kShearModulus * equivalent_rate * dt);
+}
+
+// Without a rate effect the two measures are the same return (to the solvers' tolerance).
+TEST(RadialReturnPlasticRate, WithoutRateEffectMatchesTheTotalMeasure) {
+  std::mt19937_64 rng(29);
+  for (const RateLaw law : {RateLaw::none, RateLaw::johnson_cook}) {
+    JohnsonCookFlow flow = aluminium();
+    flow.rate_law = law;
+    flow.C = 0.0;
+    for (int k = 0; k < 20; ++k) {
+      const Matrix3d trial = random_deviator(rng, 330e6 + 1e8 * k);
+      Matrix3d total = trial, plastic = trial;
+      const PlasticReturn a = radial_return(total, 0.02, 1e4, 350.0, flow, kShearModulus);
+      JohnsonCookFlow viscoplastic = flow;
+      viscoplastic.rate_measure = RateMeasure::plastic;
+      const PlasticReturn b = radial_return(plastic, 0.02, 1e4, 350.0, viscoplastic, kShearModulus, 1.0, 1e-8);
+      ASSERT_EQ(a.yielded, b.yielded);
+      EXPECT_NEAR(a.plastic_strain_increment, b.plastic_strain_increment, 1e-11 * a.plastic_strain_increment);
+      EXPECT_NEAR(von_mises(total), von_mises(plastic), 16 * kEps * von_mises(total));
+    }
+  }
 }
 
 }  // namespace
