@@ -65,7 +65,7 @@ PlasticReturn viscoplastic_correction(Eigen::Matrix3d& deviatoric_stress, double
   const double three_g = 3.0 * shear_modulus;
   const double explicit_increment = (q - initial_flow_stress) / three_g;  // the root at zero rate sensitivity
   const double thermal = strength_fraction * flow.thermal_factor(temperature);
-  if (thermal == 0.0 || !(time_step > 0.0)) {
+  if (thermal == 0.0) {
     deviatoric_stress *= initial_flow_stress / q;
     return {explicit_increment, initial_flow_stress, true};
   }

@@ -41,7 +41,8 @@ PlasticReturn plastic_correction(Eigen::Matrix3d& deviatoric_stress, double tria
                                  double initial_flow_stress, double plastic_strain, double equivalent_strain_rate,
                                  double temperature, const JohnsonCookFlow& flow, double shear_modulus,
                                  double strength_fraction) noexcept;
-// The same with the rate depsp/dt solved for (flow.rate_measure = plastic); time_step > 0.
+// The same with the rate depsp/dt solved for (flow.rate_measure = plastic); time_step > 0 (radial_return
+// reads the static surface without one).
 PlasticReturn viscoplastic_correction(Eigen::Matrix3d& deviatoric_stress, double trial_equivalent_stress,
                                       double initial_flow_stress, double plastic_strain, double temperature,
                                       const JohnsonCookFlow& flow, double shear_modulus, double strength_fraction,
@@ -50,8 +51,8 @@ PlasticReturn viscoplastic_correction(Eigen::Matrix3d& deviatoric_stress, double
 
 // deviatoric_stress: trial deviator [Pa] in, returned deviator out; plastic_strain: epsp at the start of
 // the step [-]; equivalent_strain_rate [1/s] (the total rate; read only with flow.rate_measure = total)
-// and temperature [K] are held fixed during the return; shear_modulus G [Pa] > 0; time_step dt [s] > 0
-// (read only with flow.rate_measure = plastic). The caller adds plastic_strain_increment to its epsp and, if it tracks
+// and temperature [K] are held fixed during the return; shear_modulus G [Pa] > 0; time_step dt [s]
+// (read only with flow.rate_measure = plastic; without it, dt <= 0, that measure reads rate 0). The caller adds plastic_strain_increment to its epsp and, if it tracks
 // temperature, heats with temperature_increment(flow_stress, plastic_strain_increment, ...).
 // strength_fraction in (0, 1] scales the yield surface (1: undamaged); flow_stress is the scaled one.
 [[nodiscard]] inline PlasticReturn radial_return(Eigen::Matrix3d& deviatoric_stress, double plastic_strain,
@@ -63,11 +64,13 @@ PlasticReturn viscoplastic_correction(Eigen::Matrix3d& deviatoric_stress, double
   const double yield =
       strength_fraction * flow.flow_stress(plastic_strain, plastic_rate ? 0.0 : equivalent_strain_rate, temperature);
   if (!(q > yield)) return {0.0, yield, false};
-  if (plastic_rate)
+  if (plastic_rate && time_step > 0.0)
     return detail::viscoplastic_correction(deviatoric_stress, q, yield, plastic_strain, temperature, flow,
                                            shear_modulus, strength_fraction, time_step);
-  return detail::plastic_correction(deviatoric_stress, q, yield, plastic_strain, equivalent_strain_rate, temperature,
-                                    flow, shear_modulus, strength_fraction);
+  // (The plastic measure without a step has no rate: the static surface.)
+  const double rate = plastic_rate ? 0.0 : equivalent_strain_rate;
+  return detail::plastic_correction(deviatoric_stress, q, yield, plastic_strain, rate, temperature, flow, shear_modulus,
+                                    strength_fraction);
 }
 
 }  // namespace grit::sph

@@ -323,4 +323,19 @@ TEST(RadialReturnPlasticRate, WithoutRateEffectMatchesTheTotalMeasure) {
   }
 }
 
+// Without a time step the plastic measure has no rate to read: the static surface, with hardening,
+// exactly the total-measure return at rate 0.
+TEST(RadialReturnPlasticRate, WithoutATimeStepReadsTheStaticSurface) {
+  std::mt19937_64 rng(31);
+  JohnsonCookFlow flow = aluminium();
+  JohnsonCookFlow viscoplastic = flow;
+  viscoplastic.rate_measure = RateMeasure::plastic;
+  const Matrix3d trial = random_deviator(rng, 700e6);
+  Matrix3d a = trial, b = trial;
+  const PlasticReturn ra = radial_return(a, 0.02, 0.0, 350.0, flow, kShearModulus);
+  const PlasticReturn rb = radial_return(b, 0.02, 1e6, 350.0, viscoplastic, kShearModulus);
+  EXPECT_EQ(ra.plastic_strain_increment, rb.plastic_strain_increment);
+  EXPECT_EQ(a, b);
+}
+
 }  // namespace
