@@ -71,6 +71,24 @@ TEST(VerificationCasesLong, KamoulakosBarWithTheReconstructionViscosity) {
   expect_kamoulakos({kamoulakos_without_artificial_stress, "numerics.viscosity_switch=\"reconstruction\""}, 0.03, 0.11);
 }
 
+// Refining with the kernel's reach growing as dx falls (h proportional to dx^(1/2): h/dx 1.3 at L0/56,
+// 1.504 at L0/75) converges the foot (docs/energy.md section 4d: 7.29 then 7.40 mm, against 7.29 then
+// 7.82 mm at a fixed 1.3). The radius may change by no more than half the finer spacing, the measure's
+// own step (the outermost particle's cell), and lies within 7% of DYNA3D's 7.02 mm, as measured
+// (+3.8%, +5.4%) rounded out.
+TEST(VerificationCasesLong, KamoulakosFootConvergesWithTheKernelsReachGrowing) {
+  const TaylorRun coarse = run_taylor({"target.resolution=0.5785714285714286e-3"}, "taylor_bar_kamoulakos_3d.toml");
+  const TaylorRun fine = run_taylor({"numerics.smoothing_ratio=1.504"}, "taylor_bar_kamoulakos_3d.toml");
+  expect_taylor_bar(coarse, 227.0);
+  expect_taylor_bar(fine, 227.0);
+  const double reference = 0.5 * reference_value("taylor_kamoulakos.csv", "bar_foot_diameter") * 1e-3;
+  std::printf("Kamoulakos foot radius along h ~ dx^(1/2): L0/56 %.3f mm, L0/75 %.3f mm (DYNA3D %.2f)\n",
+              coarse.extent.end_radius * 1e3, fine.extent.end_radius * 1e3, reference * 1e3);
+  EXPECT_LT(std::abs(fine.extent.end_radius - coarse.extent.end_radius), 0.5 * fine.dx);
+  EXPECT_NEAR(coarse.extent.end_radius / reference, 1.0, 0.07);
+  EXPECT_NEAR(fine.extent.end_radius / reference, 1.0, 0.07);
+}
+
 // Without the artificial stress the tensile instability breaks the rings up (Gray et al. 2001):
 // the run is the shipped case with the effect removed.
 TEST(VerificationCasesLong, RubberRingsWithoutArtificialStressBreakUp) {
