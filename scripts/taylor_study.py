@@ -6,6 +6,10 @@ Richardson-extrapolates the lengths over the three finest spacings, and writes a
   scripts/taylor_study.py --out study/taylor                        # both metals, D0/12, /18, /24
   scripts/taylor_study.py --out study/t --metals copper --divisions 12 \
       --set numerics.viscosity_switch='"balsara"' --label balsara    # one variant
+  scripts/taylor_study.py --out study/g --reach-exponent 0.5 --label reach   # h/dx 1.3, 1.59, 1.84
+With --reach-exponent E the kernel's reach grows as the spacing falls, h/dx = 1.3 (n / n0)^E for
+D0/n with n0 the first division: E = 0.5 (h proportional to dx^(1/2)) is the path along which the foot
+converges (docs/energy.md section 4d); at a fixed h/dx it does not.
 Reruns skip the runs whose summary.json exists."""
 import argparse, csv, json, math, os, subprocess, sys, tomllib
 
@@ -76,6 +80,9 @@ def main():
     a.add_argument("--friction", type=float, default=0.0, help="Coulomb coefficient of the wall (adds effect friction)")
     a.add_argument("--label", default="default", help="names this variant in the CSV")
     a.add_argument("--threads", type=int, default=2)
+    a.add_argument("--smoothing-ratio", type=float, default=1.3, help="h/dx at the first division")
+    a.add_argument("--reach-exponent", type=float, default=0.0,
+                   help="h/dx grows as (n / n0)^E: 0 keeps it fixed, 0.5 makes h proportional to dx^(1/2)")
     args = a.parse_args()
     os.makedirs(args.out, exist_ok=True)
     rows = []
@@ -83,16 +90,17 @@ def main():
         scene, length, foot, source = METALS[metal]
         for n in args.divisions:
             out = os.path.join(args.out, f"{metal}-{args.label}-d{n}")
-            overrides = [f"target.resolution={D0 / n!r}"] + args.overrides
+            ratio = args.smoothing_ratio * (n / args.divisions[0]) ** args.reach_exponent
+            overrides = [f"target.resolution={D0 / n!r}", f"numerics.smoothing_ratio={ratio!r}"] + args.overrides
             if args.friction > 0.0:
                 effects = tomllib.load(open(os.path.join(ROOT, scene), "rb"))["effects"] + ["friction"]
                 overrides += ["effects=" + json.dumps(effects), f"contact.friction_coefficient={args.friction!r}"]
             run(args.grit, scene, out, overrides, args.threads)
             r = read(out)
-            r.update(metal=metal, variant=args.label, divisions=n, dx_mm=D0 / n * 1e3,
+            r.update(metal=metal, variant=args.label, divisions=n, dx_mm=D0 / n * 1e3, h_over_dx=ratio,
                      length_error=r["final_length_mm"] / length - 1.0, foot_error=r["foot_diameter_mm"] / foot - 1.0)
             rows.append(r)
-            print(f"{metal:9s} {args.label:12s} D0/{n:<3d} L {r['final_length_mm']:.3f} mm ({100 * r['length_error']:+.1f}%)  "
+            print(f"{metal:9s} {args.label:12s} D0/{n:<3d} h/dx {ratio:.3f} L {r['final_length_mm']:.3f} mm ({100 * r['length_error']:+.1f}%)  "
                   f"D {r['foot_diameter_mm']:.3f} mm ({100 * r['foot_error']:+.1f}%)  plastic {r['plastic_fraction']:.3f}  "
                   f"numerical {r['numerical_fraction']:.3f}  {r['wall_time_s']:.1f} s", flush=True)
         mine = [r for r in rows if r["metal"] == metal and r["variant"] == args.label]
@@ -105,7 +113,7 @@ def main():
                 rows.append({"metal": metal, "variant": args.label, "divisions": "extrapolated", key: f0,
                              "length_error" if key == "final_length_mm" else "foot_error": f0 / ref - 1.0})
     path = os.path.join(args.out, f"taylor-{args.label}.csv")
-    keys = ["metal", "variant", "divisions", "dx_mm", "particles", "steps", "wall_time_s", "final_length_mm",
+    keys = ["metal", "variant", "divisions", "dx_mm", "h_over_dx", "particles", "steps", "wall_time_s", "final_length_mm",
             "length_error", "foot_diameter_mm", "foot_error", "plastic_fraction", "viscous_fraction",
             "numerical_fraction", "friction_fraction"]
     with open(path, "w", newline="") as f:
