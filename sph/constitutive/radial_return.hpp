@@ -52,8 +52,9 @@ PlasticReturn viscoplastic_correction(Eigen::Matrix3d& deviatoric_stress, double
 // deviatoric_stress: trial deviator [Pa] in, returned deviator out; plastic_strain: epsp at the start of
 // the step [-]; equivalent_strain_rate [1/s] (the total rate; read only with flow.rate_measure = total)
 // and temperature [K] are held fixed during the return; shear_modulus G [Pa] > 0; time_step dt [s]
-// (read only with flow.rate_measure = plastic; without it, dt <= 0, that measure reads rate 0). The caller adds plastic_strain_increment to its epsp and, if it tracks
-// temperature, heats with temperature_increment(flow_stress, plastic_strain_increment, ...).
+// (read only with flow.rate_measure = plastic; without it, dt <= 0, that measure reads rate 0).
+// The caller adds plastic_strain_increment to its epsp and, if it tracks temperature, heats with
+// temperature_increment(flow_stress, plastic_strain_increment, ...).
 // strength_fraction in (0, 1] scales the yield surface (1: undamaged); flow_stress is the scaled one.
 [[nodiscard]] inline PlasticReturn radial_return(Eigen::Matrix3d& deviatoric_stress, double plastic_strain,
                                                  double equivalent_strain_rate, double temperature,
@@ -61,16 +62,16 @@ PlasticReturn viscoplastic_correction(Eigen::Matrix3d& deviatoric_stress, double
                                                  double strength_fraction = 1.0, double time_step = 0.0) noexcept {
   const double q = von_mises(deviatoric_stress);
   const bool plastic_rate = flow.rate_measure == JohnsonCookFlow::RateMeasure::plastic;
-  const double yield =
-      strength_fraction * flow.flow_stress(plastic_strain, plastic_rate ? 0.0 : equivalent_strain_rate, temperature);
+  // The plastic measure tests yield at zero plastic rate: the static surface (and, without a step,
+  // returns onto it).
+  const double held_rate = plastic_rate ? 0.0 : equivalent_strain_rate;
+  const double yield = strength_fraction * flow.flow_stress(plastic_strain, held_rate, temperature);
   if (!(q > yield)) return {0.0, yield, false};
   if (plastic_rate && time_step > 0.0)
     return detail::viscoplastic_correction(deviatoric_stress, q, yield, plastic_strain, temperature, flow,
                                            shear_modulus, strength_fraction, time_step);
-  // (The plastic measure without a step has no rate: the static surface.)
-  const double rate = plastic_rate ? 0.0 : equivalent_strain_rate;
-  return detail::plastic_correction(deviatoric_stress, q, yield, plastic_strain, rate, temperature, flow, shear_modulus,
-                                    strength_fraction);
+  return detail::plastic_correction(deviatoric_stress, q, yield, plastic_strain, held_rate, temperature, flow,
+                                    shear_modulus, strength_fraction);
 }
 
 }  // namespace grit::sph
