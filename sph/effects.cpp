@@ -51,6 +51,14 @@ const char* name_of(ViscositySwitch s) {
   }
 }
 
+KgcSurface parse_kgc_surface(const std::string& name) {
+  if (name == "full") return KgcSurface::full;
+  if (name == "tangential") return KgcSurface::tangential;
+  throw std::invalid_argument("numerics.kgc_surface: '" + name + "' is not one of \"full\", \"tangential\"");
+}
+
+const char* name_of(KgcSurface s) { return s == KgcSurface::tangential ? "tangential" : "full"; }
+
 namespace {
 
 void require(bool ok, const std::string& what) {

@@ -96,6 +96,12 @@ enum class ViscositySwitch { none, balsara, morris_monaghan, reconstruction };
 ViscositySwitch parse_viscosity_switch(const std::string& name);  // std::invalid_argument naming the accepted
 const char* name_of(ViscositySwitch s);
 
+// What KGC corrects at a free surface (sph/kernel_correction.hpp): every direction (full), or the
+// directions along the surface only, the plain gradient along the support's missing side (tangential).
+enum class KgcSurface { full, tangential };
+KgcSurface parse_kgc_surface(const std::string& name);  // std::invalid_argument naming the accepted
+const char* name_of(KgcSurface s);
+
 struct Numerics {
   KernelType kernel = KernelType::cubic_spline;  // the paper's family
   double particle_spacing = 0.0;                 // dx, m (sets h and the artificial-stress reference)
@@ -121,6 +127,7 @@ struct Numerics {
   // is below this, or where tr(M)/D (1 on a full support) is below kgc_min_fill.
   double kgc_min_conditioning = 0.05;
   double kgc_min_fill = 0.2;
+  KgcSurface kgc_surface = KgcSurface::full;
 
   double smoothing_length() const { return smoothing_ratio * particle_spacing; }
 };

@@ -21,7 +21,18 @@ bool invert(const Mat<D>& M, const Numerics& num, Mat<D>& B) {
   return false;
 }
 
-template <int D, class K>
+// kgc_surface = tangential: B~ = B - (B - I) P acts as the identity along the kernel's surface
+// normal, the direction of the truncated support's zeroth moment z_i = sum_j (m_j / rho_i) grad_i W_ij
+// (0 on a full support, ~0.6/h at a flat surface), and as B in the directions along the surface;
+// P = z z^T / (|z|^2 + delta^2), delta = 0.05 / h, blends it in over the first layer below a surface
+// (|z| h = 0.06 there at h/dx 1.3, so P ~ 0.6 n n; 0.6 on the face's layer, P ~ n n).
+template <int D>
+void keep_plain_along_normal(const Vec<D>& z, double h, Mat<D>& B) {
+  const Mat<D> P = z * z.transpose() / (z.squaredNorm() + 0.0025 / (h * h));
+  B -= ((B - Mat<D>::Identity()) * P).eval();
+}
+
+template <int D, class K, bool kTangential>
 std::size_t correction_direct(const Particles<D>& p, const NeighbourGrid<D>& grid, const Numerics& num,
                               Array<Mat<D>>& B) {
   const double h = num.smoothing_length();
@@ -30,6 +41,7 @@ std::size_t correction_direct(const Particles<D>& p, const NeighbourGrid<D>& gri
 #pragma omp parallel for schedule(static) reduction(+ : fallbacks)
   for (std::size_t i = 0; i < n; ++i) {
     Mat<D> M = Mat<D>::Zero();
+    Vec<D> z = Vec<D>::Zero();
     const Vec<D> xi = p.position[i];
     for (const Index j : grid.neighbours(i)) {
       const Vec<D> xji = p.position[j] - xi;
@@ -37,16 +49,20 @@ std::size_t correction_direct(const Particles<D>& p, const NeighbourGrid<D>& gri
       if (w == 0.0) continue;
       // grad_i W_ij = W'(r) x_ij / r = -W'(r) x_ji / r
       M.noalias() += (-w * p.mass[j]) * xji * xji.transpose();
+      if constexpr (kTangential) z.noalias() += (-w * p.mass[j]) * xji;
     }
     M /= p.density[i];
-    fallbacks += invert(M, num, B[i]);
+    const bool fallback = invert(M, num, B[i]);
+    if constexpr (kTangential)
+      if (!fallback) keep_plain_along_normal<D>(z / p.density[i], h, B[i]);
+    fallbacks += fallback;
   }
   return fallbacks;
 }
 
 // The same sums, each pair's factor computed once (w_ij = w_ji: the same r^2) for j > i and
 // mirrored through the reverse entries; every entry's factor stays in the cache.
-template <int D, class K>
+template <int D, class K, bool kTangential>
 std::size_t correction_cached(const Particles<D>& p, const NeighbourGrid<D>& grid, const Numerics& num,
                               Array<Mat<D>>& B, PairCache<D>& cache) {
   const double h = num.smoothing_length();
@@ -68,6 +84,7 @@ std::size_t correction_cached(const Particles<D>& p, const NeighbourGrid<D>& gri
 #pragma omp parallel for schedule(static) reduction(+ : fallbacks)
   for (std::size_t i = 0; i < n; ++i) {
     Mat<D> M = Mat<D>::Zero();
+    Vec<D> z = Vec<D>::Zero();
     const Vec<D> xi = p.position[i];
     const std::span<const Index> list = grid.neighbours(i);
     const std::size_t e0 = grid.first_entry(i);
@@ -78,9 +95,13 @@ std::size_t correction_cached(const Particles<D>& p, const NeighbourGrid<D>& gri
       if (w == 0.0) continue;
       const Vec<D> xji = p.position[j] - xi;
       M.noalias() += (-w * p.mass[j]) * xji * xji.transpose();
+      if constexpr (kTangential) z.noalias() += (-w * p.mass[j]) * xji;
     }
     M /= p.density[i];
-    fallbacks += invert(M, num, B[i]);
+    const bool fallback = invert(M, num, B[i]);
+    if constexpr (kTangential)
+      if (!fallback) keep_plain_along_normal<D>(z / p.density[i], h, B[i]);
+    fallbacks += fallback;
   }
   cache.factors_ready = true;
   return fallbacks;
@@ -93,8 +114,12 @@ std::size_t compute_gradient_correction(const Particles<D>& p, const NeighbourGr
                                         const Numerics& num, Array<Mat<D>>& B, PairCache<D>* cache) {
   B.resize(p.size());
   return with_kernel<D>(num.kernel, [&](auto k) {
-    return cache ? correction_cached<D, decltype(k)>(p, grid, num, B, *cache)
-                 : correction_direct<D, decltype(k)>(p, grid, num, B);
+    using K = decltype(k);
+    if (num.kgc_surface == KgcSurface::tangential)
+      return cache ? correction_cached<D, K, true>(p, grid, num, B, *cache)
+                   : correction_direct<D, K, true>(p, grid, num, B);
+    return cache ? correction_cached<D, K, false>(p, grid, num, B, *cache)
+                 : correction_direct<D, K, false>(p, grid, num, B);
   });
 }
 

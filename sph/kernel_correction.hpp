@@ -6,6 +6,12 @@
 // momentum equation's sigma / rho^2 form (sph/pair_terms.hpp): the same B then enters both.
 // M is symmetric positive definite on a well-filled support; where it is not (free corners,
 // isolated or failed particles) B falls back to the identity, i.e. the plain SPH gradient.
+// numerics.kgc_surface = tangential corrects at a free surface only the directions along it: the
+// full B puts 1.4 times a uniform stress's traction on the face's layer and pulls the next layer back
+// (tests/sph/test_surface_traction.cpp, docs/energy.md section 4f); the tangential B~ = B - (B - I) P
+// (sph/kernel_correction.cpp) puts it on the face as plain SPH does. Its gradient is exact along the
+// face and plain across it, so a rigid rotation's is not a pure spin there (nor is plain SPH's):
+// angular momentum is not conserved to round-off, as it is with the full B.
 #include <cstddef>
 
 #include "sph/effects.hpp"

@@ -105,6 +105,15 @@ void numerics_keys(std::vector<KeySpec>& s) {
           .lt(1)
           .with({"kernel_gradient_correction"})
           .doc("KGC falls back to the plain gradient where tr(M)/D is below this."));
+  add(Key("numerics.kgc_surface", T::string)
+          .def("\"full\"")
+          .one_of({"full", "tangential"})
+          .with({"kernel_gradient_correction"})
+          .doc("What KGC corrects at a free surface: every direction (full), or only the directions along "
+               "the surface, the gradient across it left plain (tangential). Full conserves angular momentum "
+               "to round-off but loads a face's layer with 1.4 times a uniform stress's traction and pulls the "
+               "next layer back; tangential puts the traction on the face as plain SPH does, and like plain "
+               "SPH does not give a rigid rotation a pure spin at the surface (docs/energy.md section 4f)."));
   add(Key("numerics.substeps", T::integer)
           .unit("-")
           .def("1")

@@ -40,8 +40,10 @@ Effects everything() {
 // Booking: internal = volumetric + deviatoric + viscous + artificial stress, each step's share added
 // with the same dt as e itself, so the sums differ by the rounding of their additions only.
 template <int D>
-void expect_every_increment_booked(int cells, int steps) {
-  Target<D> t(aluminium(everything()), shaken<D>(cells, 60.0));
+void expect_every_increment_booked(int cells, int steps, KgcSurface surface = KgcSurface::full) {
+  TargetModel model = aluminium(everything());
+  model.numerics.kgc_surface = surface;
+  Target<D> t(model, shaken<D>(cells, 60.0));
   const double e0 = t.kinetic_energy();
   for (int s = 0; s < steps; ++s) t.step();
   const TargetEnergy e = t.energy();
@@ -58,6 +60,14 @@ void expect_every_increment_booked(int cells, int steps) {
 
 TEST(EnergyLedger, EveryIncrementOfInternalEnergyIsBooked2D) { expect_every_increment_booked<2>(24, 300); }
 TEST(EnergyLedger, EveryIncrementOfInternalEnergyIsBooked3D) { expect_every_increment_booked<3>(9, 120); }
+// The tangential correction's momentum term is the adjoint of its velocity gradient: the total is
+// conserved to round-off as with the full B.
+TEST(EnergyLedger, EveryIncrementIsBookedWithTangentialKgc2D) {
+  expect_every_increment_booked<2>(24, 300, KgcSurface::tangential);
+}
+TEST(EnergyLedger, EveryIncrementIsBookedWithTangentialKgc3D) {
+  expect_every_increment_booked<3>(9, 120, KgcSurface::tangential);
+}
 
 // An elastic block (no plasticity, no viscosity): no plastic work and no dissipation is booked, and
 // the deviatoric work is what the deviator stores, s:s / (4 G rho), up to the time discretisation.

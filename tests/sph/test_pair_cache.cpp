@@ -19,6 +19,7 @@ struct Terms {
   bool kgc, artificial_stress, xsph;
   KernelType kernel;
   ViscositySwitch viscosity_switch = ViscositySwitch::none;
+  KgcSurface kgc_surface = KgcSurface::full;
 };
 
 template <int D>
@@ -30,6 +31,7 @@ Target<D> compressed_sheared_block(const Terms& t, bool cache) {
   model.effects.artificial_stress = t.artificial_stress;
   model.effects.xsph = t.xsph;
   model.numerics.viscosity_switch = t.viscosity_switch;
+  model.numerics.kgc_surface = t.kgc_surface;
   model.numerics.kernel = t.kernel;
   model.numerics.pair_cache = cache;
   const int cells = D == 2 ? 16 : 7;
@@ -96,6 +98,10 @@ TEST(PairCache, BitIdenticalWithViscositySwitches2D) {
 }
 TEST(PairCache, BitIdenticalWithWendland2D) { expect_bit_identical<2>({true, true, false, KernelType::wendland_c2}); }
 TEST(PairCache, BitIdenticalWithKgcAndViscosity3D) { expect_bit_identical<3>({true, false, false, KernelType::cubic_spline}); }
+TEST(PairCache, BitIdenticalWithTangentialKgc) {
+  expect_bit_identical<2>({true, false, false, KernelType::cubic_spline, ViscositySwitch::balsara, KgcSurface::tangential});
+  expect_bit_identical<3>({true, true, false, KernelType::cubic_spline, ViscositySwitch::balsara, KgcSurface::tangential});
+}
 TEST(PairCache, BitIdenticalWithArtificialStressAndXsph3D) {
   expect_bit_identical<3>({false, true, true, KernelType::wendland_c2});
 }
