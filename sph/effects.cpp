@@ -57,8 +57,6 @@ KgcSurface parse_kgc_surface(const std::string& name) {
   throw std::invalid_argument("numerics.kgc_surface: '" + name + "' is not one of \"full\", \"tangential\"");
 }
 
-const char* name_of(KgcSurface s) { return s == KgcSurface::tangential ? "tangential" : "full"; }
-
 namespace {
 
 void require(bool ok, const std::string& what) {

@@ -100,7 +100,6 @@ const char* name_of(ViscositySwitch s);
 // directions along the surface only, the plain gradient along the support's missing side (tangential).
 enum class KgcSurface { full, tangential };
 KgcSurface parse_kgc_surface(const std::string& name);  // std::invalid_argument naming the accepted
-const char* name_of(KgcSurface s);
 
 struct Numerics {
   KernelType kernel = KernelType::cubic_spline;  // the paper's family

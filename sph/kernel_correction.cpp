@@ -25,7 +25,7 @@ bool invert(const Mat<D>& M, const Numerics& num, Mat<D>& B) {
 // normal, the direction of the truncated support's zeroth moment z_i = sum_j (m_j / rho_i) grad_i W_ij
 // (0 on a full support, ~0.6/h at a flat surface), and as B in the directions along the surface;
 // P = z z^T / (|z|^2 + delta^2), delta = 0.05 / h, blends it in over the first layer below a surface
-// (|z| h = 0.06 there at h/dx 1.3, so P ~ 0.6 n n; 0.6 on the face's layer, P ~ n n).
+// (|z| h = 0.06 on the second layer at h/dx 1.3, P ~ 0.6 n n there; 0.6 on the face's layer, P ~ n n).
 template <int D>
 void keep_plain_along_normal(const Vec<D>& z, double h, Mat<D>& B) {
   const Mat<D> P = z * z.transpose() / (z.squaredNorm() + 0.0025 / (h * h));

@@ -12,11 +12,12 @@ TEST(VerificationCasesLong, RubberRingsBounceApartWhole) {
 
 // The shipped cases: dx = D0 / 18, to 80 us: the bars have stopped (what is left is their elastic
 // rebound, a few m/s). Against the measured bars of cases/reference/, within what the method
-// achieves at this spacing (docs/energy.md sections 4 and 4c: frictionless, Balsara-switched viscosity,
-// the metal scenes' artificial stress at epsilon 0.1, the materials as written; measured copper +4.6%
-// and +13.6%, aluminium -5.1% and +7.2%). The bounds are those measured, rounded out to the next percent, so
-// that a change for the worse fails; they are not the goal of 3% and 5%, which the
-// extrapolated copper length misses (the foot depends on the wall's friction).
+// achieves at this spacing (docs/energy.md sections 4, 4c and 4f: frictionless, Balsara-switched
+// viscosity, the metal scenes' artificial stress at epsilon 0.1, KGC corrected along the surfaces,
+// the materials as written; measured copper +7.4% and +7.4%, aluminium -2.7% and +4.0%). The bounds
+// are those measured, rounded out to the next percent, so that a change for the worse fails. The
+// copper bar cannot meet the 3%: the same data solved by converged finite elements give
+// +7.1% and +8.7% (section 4e), and grit is within 1.2% of that solution on both bars (section 4f).
 void expect_measured_taylor(const std::string& scene, const std::string& table, double speed,
                             double length_tolerance, double foot_tolerance) {
   const TaylorRun r = run_taylor({}, scene);
@@ -31,11 +32,11 @@ void expect_measured_taylor(const std::string& scene, const std::string& table, 
 }
 
 TEST(VerificationCasesLong, TaylorBarCopperAgainstTheMeasuredBar) {
-  expect_measured_taylor("taylor_bar_copper_3d.toml", "taylor_ofhc_copper.csv", 190.0, 0.05, 0.14);
+  expect_measured_taylor("taylor_bar_copper_3d.toml", "taylor_ofhc_copper.csv", 190.0, 0.08, 0.08);
 }
 
 TEST(VerificationCasesLong, TaylorBarAluminiumAgainstTheMeasuredBar) {
-  expect_measured_taylor("taylor_bar_al6061_3d.toml", "taylor_al6061_t6.csv", 373.0, 0.06, 0.08);
+  expect_measured_taylor("taylor_bar_al6061_3d.toml", "taylor_al6061_t6.csv", 373.0, 0.03, 0.05);
 }
 
 // Kamoulakos's bar against converged finite elements (cases/reference/taylor_kamoulakos.csv,
@@ -56,10 +57,13 @@ void expect_kamoulakos(const std::vector<std::string>& overrides, double length_
 }
 
 const char* const kamoulakos_without_artificial_stress = "effects=[\"elasticity\", \"plasticity\", \"artificial_viscosity\"]";
+const char* const kamoulakos_without_kgc =
+    "effects=[\"elasticity\", \"plasticity\", \"artificial_viscosity\", \"artificial_stress\"]";
 
 // The scene as written: the artificial stress against the tensile instability (epsilon 0.1, the metal
-// scenes' setting, decisions.md) narrows the foot from +28% to +11.4%, the length -2.8%.
-TEST(VerificationCasesLong, KamoulakosBarAgainstFiniteElements) { expect_kamoulakos({}, 0.03, 0.12); }
+// scenes' setting, decisions.md) and KGC along the surfaces (section 4f): length +0.3%, foot +7.5%
+// against DYNA3D (+1.2% and +2.7% against grit's own finite elements, section 4e).
+TEST(VerificationCasesLong, KamoulakosBarAgainstFiniteElements) { expect_kamoulakos({}, 0.01, 0.08); }
 
 // Without it, the default switch alone: length -3.5%, foot +28% (section 4b).
 TEST(VerificationCasesLong, KamoulakosBarWithoutArtificialStress) {
@@ -75,10 +79,12 @@ TEST(VerificationCasesLong, KamoulakosBarWithTheReconstructionViscosity) {
 // 1.504 at L0/75) converges the foot (docs/energy.md section 4d: 7.29 then 7.40 mm, against 7.29 then
 // 7.82 mm at a fixed 1.3). The radius may change by no more than half the finer spacing, the measure's
 // own step (the outermost particle's cell), and lies within 7% of DYNA3D's 7.02 mm, as measured
-// (+3.8%, +5.4%) rounded out.
+// (+3.8%, +5.4%) rounded out. The finding is section 4d's, without KGC (with the tangential KGC the
+// two spacings give 6.62 and 7.25 mm: section 4f).
 TEST(VerificationCasesLong, KamoulakosFootConvergesWithTheKernelsReachGrowing) {
-  const TaylorRun coarse = run_taylor({"target.resolution=0.5785714285714286e-3"}, "taylor_bar_kamoulakos_3d.toml");
-  const TaylorRun fine = run_taylor({"numerics.smoothing_ratio=1.504"}, "taylor_bar_kamoulakos_3d.toml");
+  const TaylorRun coarse = run_taylor({kamoulakos_without_kgc, "target.resolution=0.5785714285714286e-3"},
+                                      "taylor_bar_kamoulakos_3d.toml");
+  const TaylorRun fine = run_taylor({kamoulakos_without_kgc, "numerics.smoothing_ratio=1.504"}, "taylor_bar_kamoulakos_3d.toml");
   expect_taylor_bar(coarse, 227.0);
   expect_taylor_bar(fine, 227.0);
   const double reference = 0.5 * reference_value("taylor_kamoulakos.csv", "bar_foot_diameter") * 1e-3;
