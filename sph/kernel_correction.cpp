@@ -32,6 +32,24 @@ void keep_plain_along_normal(const Vec<D>& z, double h, Mat<D>& B) {
   B -= ((B - Mat<D>::Identity()) * P).eval();
 }
 
+// One neighbour's share of M_i (and, for the tangential correction, of z_i) before the division
+// by rho_i: mw = -W'(r)/r m_j, since grad_i W_ij = -W'(r) x_ji / r.
+template <int D, bool kTangential>
+[[gnu::always_inline]] inline void add_neighbour(double mw, const Vec<D>& xji, Mat<D>& M, Vec<D>& z) {
+  M.noalias() += mw * xji * xji.transpose();
+  if constexpr (kTangential) z.noalias() += mw * xji;
+}
+
+// B_i from the summed moments; true for a fallback (which keeps B = I, tangential or not).
+template <int D, bool kTangential>
+bool correction_from_moments(Mat<D> M, const Vec<D>& z, double rho, const Numerics& num, double h, Mat<D>& B) {
+  M /= rho;
+  const bool fallback = invert(M, num, B);
+  if constexpr (kTangential)
+    if (!fallback) keep_plain_along_normal<D>(z / rho, h, B);
+  return fallback;
+}
+
 template <int D, class K, bool kTangential>
 std::size_t correction_direct(const Particles<D>& p, const NeighbourGrid<D>& grid, const Numerics& num,
                               Array<Mat<D>>& B) {
@@ -47,15 +65,9 @@ std::size_t correction_direct(const Particles<D>& p, const NeighbourGrid<D>& gri
       const Vec<D> xji = p.position[j] - xi;
       const double w = gradient_factor<K>(xji.squaredNorm(), h);
       if (w == 0.0) continue;
-      // grad_i W_ij = W'(r) x_ij / r = -W'(r) x_ji / r
-      M.noalias() += (-w * p.mass[j]) * xji * xji.transpose();
-      if constexpr (kTangential) z.noalias() += (-w * p.mass[j]) * xji;
+      add_neighbour<D, kTangential>(-w * p.mass[j], xji, M, z);
     }
-    M /= p.density[i];
-    const bool fallback = invert(M, num, B[i]);
-    if constexpr (kTangential)
-      if (!fallback) keep_plain_along_normal<D>(z / p.density[i], h, B[i]);
-    fallbacks += fallback;
+    fallbacks += correction_from_moments<D, kTangential>(M, z, p.density[i], num, h, B[i]);
   }
   return fallbacks;
 }
@@ -93,15 +105,9 @@ std::size_t correction_cached(const Particles<D>& p, const NeighbourGrid<D>& gri
       const std::size_t e = e0 + k;
       const double w = factor[e];
       if (w == 0.0) continue;
-      const Vec<D> xji = p.position[j] - xi;
-      M.noalias() += (-w * p.mass[j]) * xji * xji.transpose();
-      if constexpr (kTangential) z.noalias() += (-w * p.mass[j]) * xji;
+      add_neighbour<D, kTangential>(-w * p.mass[j], p.position[j] - xi, M, z);
     }
-    M /= p.density[i];
-    const bool fallback = invert(M, num, B[i]);
-    if constexpr (kTangential)
-      if (!fallback) keep_plain_along_normal<D>(z / p.density[i], h, B[i]);
-    fallbacks += fallback;
+    fallbacks += correction_from_moments<D, kTangential>(M, z, p.density[i], num, h, B[i]);
   }
   cache.factors_ready = true;
   return fallbacks;
