@@ -16,6 +16,12 @@ void require(bool ok, const char* key, double value, const char* accepted) {
 
 }  // namespace
 
+ContactLaw parse_contact_law(const std::string& name) {
+  if (name == "penalty") return ContactLaw::penalty;
+  if (name == "kinematic") return ContactLaw::kinematic;
+  throw std::invalid_argument("contact.law: '" + name + "' is not one of \"penalty\", \"kinematic\"");
+}
+
 void ContactModel::validate() const {
   require(std::isfinite(distance_ratio) && distance_ratio > 0.0 && distance_ratio <= 2.0, "distance_ratio",
           distance_ratio, "0 < distance_ratio <= 2 (r_c / dx)");

@@ -3,9 +3,11 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "coupling/embed.hpp"
+#include "coupling/kinematic_wall.hpp"
 #include "coupling/surface_distance.hpp"
 
 namespace grit::coupling {
@@ -28,19 +30,23 @@ PenaltyContact<D>::PenaltyContact(const ContactModel& model, double density, dou
   tangential_stiffness_ = model_.tangential_stiffness_ratio * stiffness_;
   contact_distance_ = model_.distance_ratio * dx;
   loads_.resize(impactors);
-  if (model_.friction_coefficient > 0.0) history_.resize(impactors);
+  // The kinematic law's friction is an impulse of the step: no spring, no history.
+  if (model_.friction_coefficient > 0.0 && model_.law == ContactLaw::penalty) history_.resize(impactors);
 }
 
 template <int D>
 double PenaltyContact<D>::time_step_limit(double particle_mass) const {
+  if (model_.law == ContactLaw::kinematic) return std::numeric_limits<double>::infinity();
   return model_.time_step_factor * std::sqrt(particle_mass / stiffness_);
 }
 
 template <int D>
 void PenaltyContact<D>::apply(sph::Particles<D>& p, const sph::NeighbourGrid<D>& grid, double slack,
-                              std::span<const ImpactorState> impactors, double last_dt) {
+                              std::span<const ImpactorState> impactors, double last_dt, double dt) {
   pairs_.clear();
   spring_energy_ = damping_power_ = friction_power_ = deepest_ = 0.0;
+  const bool kinematic = model_.law == ContactLaw::kinematic;
+  if (kinematic && !(dt > 0.0)) throw std::invalid_argument("kinematic contact: the coming time step must be positive");
   const bool friction = !history_.empty();
   const double rc = contact_distance_, k = stiffness_, kt = tangential_stiffness_;
   const double mu = model_.friction_coefficient, zeta = model_.damping_ratio;
@@ -68,7 +74,21 @@ void PenaltyContact<D>::apply(sph::Particles<D>& p, const sph::NeighbourGrid<D>&
       const Eigen::Vector3d arm = x - imp.pose.position;
       SurfacePoint s;
       s.distance = rc;  // outside the bounding sphere: no contact, no distance query
-      if (arm.norm() <= imp.shape->bounding_radius() + rc) s = distance_to(*imp.shape, to_body * arm);
+      // The kinematic wall also takes a particle that would reach r_c within the coming step.
+      const double sweep = kinematic ? dt * (p.velocity[i] + dt * p.acceleration[i]).norm() : 0.0;
+      if (arm.norm() <= imp.shape->bounding_radius() + rc + sweep) s = distance_to(*imp.shape, to_body * arm);
+      if (kinematic) {
+        const WallImpulse wall = kinematic_wall(p.mass[i], to3<D>(p.velocity[i]), to3<D>(p.acceleration[i]),
+                                                imp.pose.orientation * s.normal, s.distance - rc, mu, dt);
+        if (!wall.touching) continue;
+        cand.force = wall.force;
+        cand.damping_power = wall.normal_power;
+        cand.friction_power = wall.friction_power;
+        cand.spring = 0.0;
+        cand.touching = true;
+        cand.depth = -s.distance;
+        continue;
+      }
       const double overlap = rc - s.distance;
       if (overlap <= 0.0) {
         if (friction) history_[b][i].setZero();  // contact lost: the tangential spring is released

@@ -1,5 +1,6 @@
 #pragma once
-// Penalty contact between the impactors' surfaces and the target particles.
+// Contact between the impactors' surfaces and the target particles: the penalty law below, or, for
+// fixed impactors, the kinematic wall of coupling/kinematic_wall.hpp (ContactModel::law).
 //
 // For a particle i at signed distance d from an impactor (negative inside), overlap
 // delta = r_c - d > 0 gives the force on the particle
@@ -62,15 +63,19 @@ class PenaltyContact {
 
   // Finds the pairs (candidates from the grid's lists, widened by `slack`, the distance particles
   // may have moved since the last build), adds f/m to the particles' accelerations and sums the
-  // loads. `last_dt` advances the friction history by the relative motion of the last step.
+  // loads. `last_dt` advances the friction history by the relative motion of the last step; `dt`,
+  // the coming step, is the kinematic law's (the penalty law does not read it). The particles'
+  // accelerations must hold everything else they feel this step: the kinematic law cancels them.
   void apply(sph::Particles<D>& particles, const sph::NeighbourGrid<D>& grid, double slack,
-             std::span<const ImpactorState> impactors, double last_dt);
+             std::span<const ImpactorState> impactors, double last_dt, double dt = 0.0);
 
   std::span<const ImpactorLoad> loads() const { return loads_; }
   std::span<const ContactPair> pairs() const { return pairs_; }
+  ContactLaw law() const { return model_.law; }
   double normal_stiffness() const { return stiffness_; }  // N/m (N/m per metre in 2D)
   double contact_distance() const { return contact_distance_; }
-  // The explicit limit factor sqrt(m/k_n), independent of the overlap (safe at zero overlap).
+  // The explicit limit factor sqrt(m/k_n), independent of the overlap (safe at zero overlap); none
+  // (infinity) for the kinematic law.
   double time_step_limit(double particle_mass) const;
 
   // The friction histories and last loads, for checkpoints.

@@ -149,14 +149,20 @@ double World<D>::step() {
     impulse_[k].setZero();
     angular_impulse_[k].setZero();
   }
-  const double slack = 0.5 * target_.model().numerics.neighbour_skin_ratio * target_.model().numerics.smoothing_length();
+  const double h = target_.model().numerics.smoothing_length();
+  const double slack = 0.5 * target_.model().numerics.neighbour_skin_ratio * h;
+  // The kinematic wall acts on the coming step's velocities, so it needs that step's dt first (it
+  // sets no limit of its own, and its forces must not enter the acceleration limit); the
+  // particles it may meet include those that reach it within the step, less than h away.
+  const bool kinematic = contact_.law() == ContactLaw::kinematic;
   double exchange_dt = 0.0;
   bool rested = true;  // every substep of this step left the target at rest
   for (int s = 0; s < options_.sph_substeps; ++s) {
     if (!resting_) target_.compute_forces();  // at rest they stand as last computed, a = 0
-    contact_.apply(target_.particles(), target_.grid(), slack, states_, last_dt_);
+    double dt = kinematic ? time_step() : 0.0;
+    contact_.apply(target_.particles(), target_.grid(), kinematic ? slack + h : slack, states_, last_dt_, dt);
     if (target_.model().effects.xsph) exempt_contact_from_xsph();
-    const double dt = time_step();
+    if (!kinematic) dt = time_step();
     // Work of the contact forces on the particles over this step, with the time-centred velocity
     // the leap-frog uses (clamped particles do not move and take no work).
     const auto& p = target_.particles();

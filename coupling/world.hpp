@@ -7,6 +7,8 @@
 //     contact.apply(impactor poses)                contact accelerations on particles, loads on bodies
 //     dt = min(SPH limits, contact limit, impactor-motion limit)
 //     target.advance(dt)                           leap-frog, constitutive updates
+//   (with the kinematic wall, ContactModel::law, dt comes before the contact, which acts on the
+//   step's velocities and sets no limit of its own)
 //     the impactor surface moves on kinematically (V, omega held) for the next substep
 //   each body gets the substeps' mean force and moment, and the rigid solver steps the summed dt
 //   (in `rigid_substeps` equal steps); the next step reads poses and velocities back.

@@ -31,6 +31,10 @@ void Loader::read_impactors() {
     if (!problems_.empty()) continue;
     if (!starts_outside_the_target(s, node, i, imp, rotated)) continue;
     warn_if_unreachable(node, name, imp, lowest);
+    if (scene_.contact.law == coupling::ContactLaw::kinematic && !imp.fixed)
+      problem(node, "impactor '" + imp.name + "' moves, but key 'contact.law' = \"kinematic\" holds fixed "
+                    "impactors only (a rigid wall, anvil or clamp): accepted fixed = true on every impactor, or "
+                    "contact.law = \"penalty\"");
     scene_.impactors.push_back(std::move(imp));
     impactor_nodes_.push_back(node);
   }

@@ -33,6 +33,12 @@ void Loader::read_numerics() {
 void Loader::read_contact() {
   const Section c = section("contact");
   coupling::ContactModel& m = scene_.contact;
+  m.law = coupling::parse_contact_law(c.string("law"));
+  if (m.law == coupling::ContactLaw::kinematic)
+    for (const char* key : {"stiffness_factor", "damping_ratio", "tangential_stiffness_ratio", "time_step_factor"})
+      if (c.has(key))
+        problem(c.node(key), "key '" + c.name(key) + "' has no effect with contact.law = \"kinematic\" (a rigid "
+                             "wall: no spring): remove it, or set contact.law = \"penalty\"");
   m.distance_ratio = c.real("distance_ratio");
   m.stiffness_factor = c.real("stiffness_factor");
   m.damping_ratio = c.real("damping_ratio");

@@ -85,6 +85,14 @@ void impactor_keys(std::vector<KeySpec>& s) {
                "vector, world frame."));
 
   // ---- [contact]: every field of coupling::ContactModel ----
+  add(Key("contact.law", T::string)
+          .def("\"penalty\"")
+          .one_of({"penalty", "kinematic"})
+          .doc("penalty: a spring per particle in contact (the keys below). kinematic: a rigid, inelastic wall "
+               "for fixed impactors only (every impactor fixed = true): a particle that would cross r_c "
+               "within the step lands on it, friction is Coulomb's in impulse form; no stiffness, no time-step "
+               "limit, no rebound (docs/coupling.md, the kinematic wall). It takes distance_ratio and "
+               "friction_coefficient, none of the penalty's other keys."));
   add(Key("contact.distance_ratio", T::real)
           .unit("-")
           .def("0.5")

@@ -110,6 +110,8 @@ struct TaylorRun {
   double energy_growth = 0.0;      // largest mechanical + springs - initial, J
   double peak_spring = 0.0;        // largest energy in the penalty springs, J
   double balance_error = 0.0;      // largest |balance error| / initial
+  double initial_energy = 0.0;     // J
+  bool kinematic_wall = false;     // contact.law = "kinematic"
   double final_speed = 0.0;        // of the bar's centre of mass, m/s
   double time = 0.0;               // s reached
   bool finite = true;
@@ -126,6 +128,10 @@ inline TaylorRun run_taylor(std::vector<std::string> overrides, const std::strin
   r.length0 = sc.target.bodies[0].length;
   r.diameter0 = 2 * sc.target.bodies[0].radius;
   const double e0 = world.energy().initial_total;
+  r.initial_energy = e0;
+  r.kinematic_wall = sc.contact.law == coupling::ContactLaw::kinematic;
+  r.initial_energy = e0;
+  r.kinematic_wall = sc.contact.law == coupling::ContactLaw::kinematic;
   while (world.time() < *sc.end.time) {
     world.step();
     for (const auto& x : p.position) r.lowest = std::min(r.lowest, x.y());
@@ -162,15 +168,23 @@ inline void expect_taylor_bar(const TaylorRun& r, double impact_speed = 190.0) {
   EXPECT_GT(r.extent.upper.y(), r.length0 - impact_speed * r.time);
   // Wider at the foot by more than one lattice spacing on each side.
   EXPECT_GT(2 * r.extent.end_radius, r.diameter0 + 2 * r.dx);
-  // The penalty keeps the particle centres above the wall: the contact force per particle k delta
-  // with k = 0.5 rho c^2 dx must carry the impact pressure rho (C0 + S v) v = 7.2 GPa over dx^2, an
-  // overlap delta = 2 p dx / (rho c^2) = 0.08 dx of the contact distance 0.5 dx; with a factor 3 for
-  // the SPH pressure peak, the centres stay above 0.5 dx - 0.25 dx.
-  EXPECT_GT(r.lowest, 0.25 * r.dx);
-  // Frictionless and undamped contact: the energy may only shrink, up to the mismatch between the
-  // half-step kinetic energy and the springs' energy at the positions, at most omega dt / 2 <= 0.1 of
-  // the energy in the springs (see FixedImpactor in the coupling tests).
-  EXPECT_LT(r.energy_growth, 0.1 * r.peak_spring);
+  if (r.kinematic_wall) {
+    // The kinematic wall lands every particle on the contact distance 0.5 dx and never lets it deeper
+    // (round-off of the positions); it has no spring and only takes energy.
+    EXPECT_GE(r.lowest, 0.5 * r.dx * (1.0 - 1e-12));
+    EXPECT_EQ(r.peak_spring, 0.0);
+    EXPECT_LE(r.energy_growth, 1e-12 * r.initial_energy);
+  } else {
+    // The penalty keeps the particle centres above the wall: the contact force per particle k delta
+    // with k = 0.5 rho c^2 dx must carry the impact pressure rho (C0 + S v) v = 7.2 GPa over dx^2, an
+    // overlap delta = 2 p dx / (rho c^2) = 0.08 dx of the contact distance 0.5 dx; with a factor 3 for
+    // the SPH pressure peak, the centres stay above 0.5 dx - 0.25 dx.
+    EXPECT_GT(r.lowest, 0.25 * r.dx);
+    // The energy may only shrink, up to the mismatch between the half-step kinetic energy and the
+    // springs' energy at the positions, at most omega dt / 2 <= 0.1 of the energy in the springs
+    // (see FixedImpactor in the coupling tests).
+    EXPECT_LT(r.energy_growth, 0.1 * r.peak_spring);
+  }
   EXPECT_LT(r.balance_error, 1e-9);
 }
 
