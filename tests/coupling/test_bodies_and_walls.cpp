@@ -1,6 +1,7 @@
 // Target bodies in motion and fixed impactors in the coupled world: a free body translates at its
 // initial velocity with its momentum and energy in the budget from t = 0; a body thrown at a fixed
-// wall rebounds, the wall never moves, and it takes exactly the impulse the body loses.
+// wall rebounds, the wall never moves, and it takes exactly the impulse the body loses, on the
+// penalty wall and on the kinematic one.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -33,6 +34,14 @@ sph::TargetBody disc(const Eigen::Vector3d& centre, double radius, const Eigen::
   b.radius = radius;
   b.velocity = velocity;
   return b;
+}
+
+// cases/shapes/wall.xy as a fixed impactor, its top face at y = 0.
+coupling::ImpactorSetup fixed_wall() {
+  coupling::ImpactorSetup wall{"wall", rigid::read_shape_file(GRIT_SHAPES_DIR "/wall.xy", 1e-3), 0.0, {}, {}, {},
+                               true};
+  wall.pose.position = Eigen::Vector3d(0.0, -2e-3, 0.0);
+  return wall;
 }
 
 template <int D>
@@ -104,9 +113,7 @@ TEST(FixedImpactor, DiscReboundsOffAWallThatTakesTheImpulse) {
   const Eigen::Vector3d v(0.0, -20.0, 0.0);
   const sph::TargetBody bodies[] = {disc(Eigen::Vector3d(0.0, 1.0e-3 + 0.5 * dx, 0.0), 1e-3, v)};
   auto particles = sph::lattice_bodies<2>(bodies, dx, 8960.0);
-  coupling::ImpactorSetup wall{"wall", rigid::read_shape_file(GRIT_SHAPES_DIR "/wall.xy", 1e-3), 0.0, {}, {}, {},
-                               true};
-  wall.pose.position = Eigen::Vector3d(0.0, -2e-3, 0.0);  // top face y = 0
+  const coupling::ImpactorSetup wall = fixed_wall();
   coupling::World<2> world(copper_model(false), std::move(particles), "bullet", {wall}, {});
   EXPECT_THROW((void)world.body(0), std::logic_error);
   EXPECT_TRUE(std::isinf(world.mass(0)));
@@ -139,4 +146,42 @@ TEST(FixedImpactor, DiscReboundsOffAWallThatTakesTheImpulse) {
   // positions: their sum is off the leap-frog's conserved energy by up to (omega dt / 2) of the
   // energy in the springs, omega dt <= 0.2 at dt = 0.2 sqrt(m/k): it may not grow by more.
   EXPECT_LT(highest_total - e0, 0.1 * peak_spring);
+}
+
+// An elastic copper disc (radius 1 mm, dx = 100 um) at 20 m/s onto a fixed wall held by the
+// kinematic law: no particle ever ends a step closer to the wall than r_c (round-off of the
+// positions), the wall takes exactly the impulse the disc loses, the disc rebounds, the time step
+// is never the contact's, and the budget closes to round-off with the wall's loss as contact damping.
+TEST(FixedImpactor, OnTheKinematicWallADiscNeverCrossesItAndTheBudgetCloses) {
+  const sph::TargetBody bodies[] = {disc(Eigen::Vector3d(0.0, 1.0e-3 + 0.5 * dx, 0.0), 1e-3, Eigen::Vector3d(0.0, -20.0, 0.0))};
+  auto particles = sph::lattice_bodies<2>(bodies, dx, 8960.0);
+  const coupling::ImpactorSetup wall = fixed_wall();
+  coupling::CouplingOptions options;
+  options.contact.law = coupling::ContactLaw::kinematic;
+  coupling::World<2> world(copper_model(false), std::move(particles), "reference", {wall}, options);
+  const double rc = world.contact().contact_distance();
+  const Eigen::Vector3d p0 = world.total_momentum();
+  Eigen::Vector3d wall_impulse = Eigen::Vector3d::Zero();
+  double lowest = 1.0;
+  bool touched = false, contact_limited = false;
+  for (int s = 0; s < 4000; ++s) {
+    world.step();
+    wall_impulse += world.last_time_step() * world.contact().loads()[0].force;
+    for (const auto& x : world.target().particles().position) lowest = std::min(lowest, x.y());
+    contact_limited = contact_limited || world.time_step_limit() == "the penalty contact's stiffness limit";
+    touched = touched || world.in_contact();
+    if (touched && !world.in_contact() && world.total_momentum().y() > 0.0) break;
+  }
+  ASSERT_TRUE(touched);
+  EXPECT_GE(lowest, rc - 1e-12 * rc);
+  EXPECT_FALSE(contact_limited);
+  const Eigen::Vector3d p = world.total_momentum();
+  EXPECT_GT(p.y(), 0.0) << "the elastic disc must rebound";
+  EXPECT_LT(p.y(), -p0.y());
+  EXPECT_NEAR((wall_impulse + (p - p0)).norm(), 0.0, 1e-10 * p0.norm());
+  const coupling::EnergyBudget e = world.energy();
+  EXPECT_GT(e.damping_loss, 0.0);
+  EXPECT_EQ(e.contact_spring, 0.0);
+  EXPECT_NEAR(e.contact_error(), 0.0, 1e-10 * e.initial_total);
+  EXPECT_NEAR(e.balance_error(), 0.0, 1e-10 * e.initial_total);
 }

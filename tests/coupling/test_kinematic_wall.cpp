@@ -1,17 +1,12 @@
 // The kinematic wall's impulse law (coupling/kinematic_wall.hpp) on one particle, against the
 // closed forms it must meet: the end-of-step velocity it sets, Coulomb's bound in impulse form,
-// the momentum it gives and the energy it books. Then a disc dropped on a fixed wall with the law:
-// it never crosses the contact distance, the wall takes exactly the impulse the disc loses, and the
-// budget closes with the wall's loss on its own lines.
+// the momentum it gives and the energy it books. (A disc dropped on a wall held by it, in the world:
+// FixedImpactor.* in test_bodies_and_walls.cpp.)
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "coupling/kinematic_wall.hpp"
-#include "coupling/world.hpp"
-#include "rigid/shape_files.hpp"
-#include "sph/constitutive/materials.hpp"
-#include "sph/target_body.hpp"
 
 using namespace grit;
 using coupling::kinematic_wall;
@@ -95,55 +90,4 @@ TEST(KinematicWall, ItBooksTheKineticEnergyItTakesAndGivesTheImpulseItMeans) {
   EXPECT_GT(w.friction_power, 0.0);
   EXPECT_NEAR((w.force * dt - m * (v_end - v - dt * a)).norm(), 0.0, tight * m * v.norm());
   EXPECT_NEAR(0.2e-6 + dt * v_end.dot(n), 0.0, tight * 1e-6);  // lands on r_c along n
-}
-
-// An elastic copper disc (radius 1 mm, dx = 100 um) at 20 m/s onto a fixed wall held by the
-// kinematic law: no particle ever ends a step closer to the wall than r_c (round-off of the
-// positions), the wall takes exactly the impulse the disc loses, the disc rebounds, the time step
-// is never the contact's, and the budget closes to round-off with the wall's loss as contact damping.
-TEST(KinematicWall, ADiscDroppedOnItNeverCrossesItAndTheBudgetCloses) {
-  constexpr double dx = 100e-6;
-  sph::TargetModel model;
-  model.material = sph::ofhc_copper();
-  model.numerics.particle_spacing = dx;
-  model.effects.elasticity = true;
-  model.effects.artificial_viscosity = true;
-  sph::TargetBody disc;
-  disc.shape = sph::BodyShape::disc;
-  disc.centre = Vector3d(0.0, 1.0e-3 + 0.5 * dx, 0.0);
-  disc.radius = 1e-3;
-  disc.velocity = Vector3d(0.0, -20.0, 0.0);
-  const sph::TargetBody bodies[] = {disc};
-  auto particles = sph::lattice_bodies<2>(bodies, dx, 8960.0);
-  coupling::ImpactorSetup wall{"wall", rigid::read_shape_file(GRIT_SHAPES_DIR "/wall.xy", 1e-3), 0.0, {}, {}, {},
-                               true};
-  wall.pose.position = Vector3d(0.0, -2e-3, 0.0);  // top face y = 0
-  coupling::CouplingOptions options;
-  options.contact.law = coupling::ContactLaw::kinematic;
-  coupling::World<2> world(model, std::move(particles), "reference", {wall}, options);
-  const double rc = world.contact().contact_distance();
-  const Vector3d p0 = world.total_momentum();
-  Vector3d wall_impulse = Vector3d::Zero();
-  double lowest = 1.0;
-  bool touched = false, contact_limited = false;
-  for (int s = 0; s < 4000; ++s) {
-    world.step();
-    wall_impulse += world.last_time_step() * world.contact().loads()[0].force;
-    for (const auto& x : world.target().particles().position) lowest = std::min(lowest, x.y());
-    contact_limited = contact_limited || world.time_step_limit() == "the penalty contact's stiffness limit";
-    touched = touched || world.in_contact();
-    if (touched && !world.in_contact() && world.total_momentum().y() > 0.0) break;
-  }
-  ASSERT_TRUE(touched);
-  EXPECT_GE(lowest, rc - 1e-12 * rc);
-  EXPECT_FALSE(contact_limited);
-  const Vector3d p = world.total_momentum();
-  EXPECT_GT(p.y(), 0.0) << "the elastic disc must rebound";
-  EXPECT_LT(p.y(), -p0.y());
-  EXPECT_NEAR((wall_impulse + (p - p0)).norm(), 0.0, 1e-10 * p0.norm());
-  const coupling::EnergyBudget e = world.energy();
-  EXPECT_GT(e.damping_loss, 0.0);
-  EXPECT_EQ(e.contact_spring, 0.0);
-  EXPECT_NEAR(e.contact_error(), 0.0, 1e-10 * e.initial_total);
-  EXPECT_NEAR(e.balance_error(), 0.0, 1e-10 * e.initial_total);
 }
