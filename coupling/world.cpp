@@ -52,6 +52,8 @@ World<D>::World(sph::TargetModel target_model, sph::Particles<D> particles, std:
     if (imp.shape.dimension() != D)
       throw std::invalid_argument("impactor '" + imp.name + "': a " + std::to_string(imp.shape.dimension()) +
                                   "D shape cannot hit a " + std::to_string(D) + "D target");
+    if (options_.contact.law == ContactLaw::kinematic && !imp.fixed)
+      throw std::invalid_argument("impactor '" + imp.name + "' moves: the kinematic wall holds fixed impactors only");
     if (imp.fixed) {
       if (!imp.velocity.isZero(0.0) || !imp.angular_velocity.isZero(0.0))
         throw std::invalid_argument("impactor '" + imp.name + "': a fixed impactor cannot move");

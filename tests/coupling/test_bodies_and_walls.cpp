@@ -184,4 +184,11 @@ TEST(FixedImpactor, OnTheKinematicWallADiscNeverCrossesItAndTheBudgetCloses) {
   EXPECT_EQ(e.contact_spring, 0.0);
   EXPECT_NEAR(e.contact_error(), 0.0, 1e-10 * e.initial_total);
   EXPECT_NEAR(e.balance_error(), 0.0, 1e-10 * e.initial_total);
+  // A moving impactor is not the kinematic wall's: its inertia is part of its contact.
+  coupling::ImpactorSetup moving = fixed_wall();
+  moving.fixed = false;
+  moving.density = 7800.0;
+  EXPECT_THROW(coupling::World<2>(copper_model(false), sph::lattice_bodies<2>(bodies, dx, 8960.0), "reference",
+                                  {moving}, options),
+               std::invalid_argument);
 }
