@@ -84,7 +84,6 @@ void PenaltyContact<D>::apply(sph::Particles<D>& p, const sph::NeighbourGrid<D>&
         cand.force = wall.force;
         cand.damping_power = wall.normal_power;
         cand.friction_power = wall.friction_power;
-        cand.spring = 0.0;
         cand.touching = true;
         cand.depth = -s.distance;
         continue;

@@ -130,8 +130,6 @@ inline TaylorRun run_taylor(std::vector<std::string> overrides, const std::strin
   const double e0 = world.energy().initial_total;
   r.initial_energy = e0;
   r.kinematic_wall = sc.contact.law == coupling::ContactLaw::kinematic;
-  r.initial_energy = e0;
-  r.kinematic_wall = sc.contact.law == coupling::ContactLaw::kinematic;
   while (world.time() < *sc.end.time) {
     world.step();
     for (const auto& x : p.position) r.lowest = std::min(r.lowest, x.y());
