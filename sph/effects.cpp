@@ -77,6 +77,8 @@ void TargetModel::validate() const {
   require(n.viscosity_alpha >= 0.0 && n.viscosity_beta >= 0.0, "artificial viscosity alpha and beta must be >= 0");
   require(n.viscosity_minimum >= 0.0 && n.viscosity_minimum <= 1.0, "numerics.viscosity_minimum must lie in [0, 1]");
   require(n.viscosity_decay > 0.0 && n.viscosity_decay <= 1.0, "numerics.viscosity_decay must lie in (0, 1]");
+  require(n.viscosity_limiter_mach >= 0.0 && n.viscosity_limiter_mach <= 1.0,
+          "numerics.viscosity_limiter_mach must lie in [0, 1]");
   require(n.xsph_epsilon >= 0.0 && n.xsph_epsilon <= 1.0, "numerics.xsph_epsilon must lie in [0, 1]");
   require(n.artificial_stress_epsilon >= 0.0 && n.artificial_stress_epsilon <= 1.0,
           "numerics.artificial_stress_epsilon must lie in [0, 1]");

@@ -112,6 +112,13 @@ struct Numerics {
   ViscositySwitch viscosity_switch = ViscositySwitch::balsara;  // docs/energy.md: the measured choice
   double viscosity_minimum = 0.1;  // f_min of morris_monaghan (alpha_min / alpha)
   double viscosity_decay = 0.2;    // l of morris_monaghan: f decays over h / (l c)
+  // The low-dissipation limiter of the linear term (Zhang, Hu & Adams 2017's, on Monaghan's form):
+  // alpha scaled by min(w / (M c), 1), w = -v_ij . x_ij / |x_ij| the pair's approach speed, M this
+  // Mach number (their limiter is M = 1/3). A weak jump, w << c, is then damped as w^2, as the
+  // quadratic term and a von Neumann-Richtmyer viscosity damp it, where the linear term damps it as
+  // w c: the Taylor bars' smooth compression at the wall took most of their viscous heat through it
+  // (docs/energy.md section 4j). 0: no limiter, the full linear term.
+  double viscosity_limiter_mach = 0.0;
   double xsph_epsilon = 0.5;
   double artificial_stress_epsilon = 0.3;
   double artificial_stress_exponent = 4.0;

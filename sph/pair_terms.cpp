@@ -2,6 +2,7 @@
 
 #include "sph/pair_force.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
@@ -24,6 +25,7 @@ PairSettings pair_settings(const TargetModel& model) {
   s.viscosity_switch = num.viscosity_switch;
   s.viscosity_minimum = num.viscosity_minimum;
   s.viscosity_decay = num.viscosity_decay;
+  s.limiter_mach = num.viscosity_limiter_mach;
   s.stress_exponent = num.artificial_stress_exponent;
   s.reference_kernel_value = with_kernel<D>(
       num.kernel, [&](auto k) { return decltype(k)::value(num.particle_spacing, s.smoothing_length); });
@@ -101,9 +103,10 @@ struct PairContext {
       return stress_over_rho2(i);
   }
 
-  // Monaghan's Pi_ij (>= 0) from the old velocities, scaled by the pair's switch factor; 0 for
-  // separating pairs. With the reconstruction, v_ij . x_ij less the part of it that the two
-  // gradients explain (sph/effects.hpp): between 0 and the plain approach, the same bits from j's side.
+  // Monaghan's Pi_ij (>= 0) from the old velocities, scaled by the pair's switch factor, its linear
+  // term limited when numerics.viscosity_limiter_mach is set; 0 for separating pairs. With the
+  // reconstruction, v_ij . x_ij less the part of it that the two gradients explain (sph/effects.hpp):
+  // between 0 and the plain approach. The same bits from j's side, the limiter's too.
   [[gnu::always_inline]] double viscous_pressure(std::size_t i, std::size_t j, const Vec<D>& xij) const {
     double vx = (p.velocity[i] - p.velocity[j]).dot(xij);
     if (!(vx < 0.0)) return 0.0;
@@ -116,10 +119,14 @@ struct PairContext {
         if (!(vx < 0.0)) return 0.0;
       }
     }
-    const double mu = h * vx / (xij.squaredNorm() + eta2);
+    const double r2 = xij.squaredNorm();
+    const double mu = h * vx / (r2 + eta2);
     const double c = 0.5 * (p.sound_speed[i] + p.sound_speed[j]);
     const double rho = 0.5 * (p.density[i] + p.density[j]);
-    const double pi = (-s.alpha * c * mu + s.beta * mu * mu) / rho;
+    // The limiter: the linear term in full from an approach Mach number M up, below it in proportion.
+    const double alpha = s.limiter_mach > 0.0 ? s.alpha * std::min(-vx / (std::sqrt(r2) * s.limiter_mach * c), 1.0)
+                                              : s.alpha;
+    const double pi = (-alpha * c * mu + s.beta * mu * mu) / rho;
     return switch_factor ? 0.5 * (switch_factor[i] + switch_factor[j]) * pi : pi;
   }
 

@@ -37,6 +37,7 @@ struct PairSettings {
   double alpha = 1.0, beta = 1.0;
   ViscositySwitch viscosity_switch = ViscositySwitch::balsara;
   double viscosity_minimum = 0.1, viscosity_decay = 0.2;  // morris_monaghan's f_min and l
+  double limiter_mach = 0.0;  // M of the linear term's limiter min(w / (M c), 1); 0: none (Numerics)
   double stress_exponent = 4.0;        // n of the artificial stress factor f^n
   double reference_kernel_value = 1.0; // W(dx, h) for f_ij = W(r)/W(dx)
 };

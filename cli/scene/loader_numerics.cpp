@@ -16,6 +16,7 @@ void Loader::read_numerics() {
   num.viscosity_switch = sph::parse_viscosity_switch(n.string("viscosity_switch"));
   num.viscosity_minimum = n.real("viscosity_minimum");
   num.viscosity_decay = n.real("viscosity_decay");
+  num.viscosity_limiter_mach = n.real("viscosity_limiter_mach");
   num.xsph_epsilon = n.real("xsph_epsilon");
   num.artificial_stress_epsilon = n.real("artificial_stress_epsilon");
   num.artificial_stress_exponent = n.real("artificial_stress_exponent");

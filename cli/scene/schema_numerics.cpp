@@ -59,6 +59,15 @@ void numerics_keys(std::vector<KeySpec>& s) {
           .le(1)
           .with({"artificial_viscosity"})
           .doc("morris_monaghan: l in the decay time h / (l c)."));
+  add(Key("numerics.viscosity_limiter_mach", T::real)
+          .unit("-")
+          .def("0.0")
+          .ge(0)
+          .le(1)
+          .with({"artificial_viscosity"})
+          .doc("The low-dissipation limiter of the linear term: alpha scaled by min(w / (M c), 1), w the pair's "
+               "approach speed, M this Mach number (Zhang, Hu & Adams 2017 take 1/3), so that a weak jump is "
+               "damped as w^2 and a shock in full. 0: no limiter. docs/energy.md section 4j."));
   add(Key("numerics.xsph_epsilon", T::real).unit("-").def("0.5").ge(0).le(1).with({"xsph"}).doc("XSPH factor."));
   add(Key("numerics.artificial_stress_epsilon", T::real)
           .unit("-")

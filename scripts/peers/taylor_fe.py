@@ -188,6 +188,7 @@ def solve(m, nr, record=None, snapshot_at=None):
     vol = rc * area
     ke0 = 0.5 * (mass * (V ** 2).sum(1)).sum()
     hg_work = 0.0
+    bulk_viscous_work = 0.0   # the bulk viscosity's heat, booked inside e: its share of the impact energy
     friction_work = 0.0
     force = np.zeros((nn, 2))
     t, steps = 0.0, 0
@@ -247,6 +248,7 @@ def solve(m, nr, record=None, snapshot_at=None):
         dev_power = ((s_old + s) * dev * np.array([1, 1, 1, 2])).sum(1) * 0.5
         dv = (vol_new - vol) / me                             # specific volume change
         e_star = e + dt * dev_power / (0.5 * (rho + rho_new)) - 0.5 * (p + 2 * qv) * dv
+        bulk_viscous_work -= (me * qv * dv).sum()
         cold, slope = cold_pressure(m, rho_new)
         e = (e_star - 0.5 * cold * dv) / (1 + 0.5 * slope * dv)
         p = cold + slope * e
@@ -282,6 +284,7 @@ def solve(m, nr, record=None, snapshot_at=None):
         "max_plastic_strain": epsp.max(),
         "energy_error": (ke + ie + hg_work + friction_work - ke0) / ke0,
         "hourglass_fraction": hg_work / ke0,
+        "bulk_viscosity_fraction": bulk_viscous_work / ke0,
         "friction_fraction": friction_work / ke0,
         "kinetic_fraction": ke / ke0,
     }
@@ -405,7 +408,7 @@ def main():
         print(f"  nr {nr:3d} ({row['elements']:6d} elements, {row['steps']:6d} steps, {row['wall_s']:7.1f} s): "
               f"L_f {row['final_length_mm']:.3f} mm, foot {row['foot_diameter_mm']:.3f} mm "
               f"(widest {row['max_diameter_mm']:.3f} at {row['max_diameter_height_mm']:.2f} mm), epsp max {row['max_plastic_strain']:.2f}, "
-              f"hourglass {100 * row['hourglass_fraction']:.2f}%, friction {100 * row['friction_fraction']:.2f}%, energy error {100 * row['energy_error']:.3f}%, "
+              f"hourglass {100 * row['hourglass_fraction']:.2f}%, bulk viscosity {100 * row['bulk_viscosity_fraction']:.2f}%, friction {100 * row['friction_fraction']:.2f}%, energy error {100 * row['energy_error']:.3f}%, "
               f"kinetic left {100 * row['kinetic_fraction']:.2f}%", flush=True)
     if args.csv:
         keys = list(rows[0])

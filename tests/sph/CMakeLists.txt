@@ -5,6 +5,6 @@ grit_test(test_sph_numerics
   LIBS grit_sph)
 grit_test(test_sph_dynamics
   SOURCES test_conservation.cpp test_effects.cpp test_elastic_wave.cpp test_plate.cpp test_failure.cpp test_softening.cpp test_neighbour_skin.cpp test_objectivity.cpp
-          test_pair_cache.cpp test_energy_ledger.cpp test_nonlocal_average.cpp test_viscosity_reconstruction.cpp
+          test_pair_cache.cpp test_energy_ledger.cpp test_nonlocal_average.cpp test_viscosity_reconstruction.cpp test_viscosity_limiter.cpp
   LIBS grit_sph)
 add_subdirectory(constitutive)

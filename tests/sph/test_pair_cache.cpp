@@ -20,6 +20,7 @@ struct Terms {
   KernelType kernel;
   ViscositySwitch viscosity_switch = ViscositySwitch::none;
   KgcSurface kgc_surface = KgcSurface::full;
+  double limiter_mach = 0.0;
 };
 
 template <int D>
@@ -32,6 +33,7 @@ Target<D> compressed_sheared_block(const Terms& t, bool cache) {
   model.effects.xsph = t.xsph;
   model.numerics.viscosity_switch = t.viscosity_switch;
   model.numerics.kgc_surface = t.kgc_surface;
+  model.numerics.viscosity_limiter_mach = t.limiter_mach;
   model.numerics.kernel = t.kernel;
   model.numerics.pair_cache = cache;
   const int cells = D == 2 ? 16 : 7;
@@ -101,6 +103,11 @@ TEST(PairCache, BitIdenticalWithKgcAndViscosity3D) { expect_bit_identical<3>({tr
 TEST(PairCache, BitIdenticalWithTangentialKgc) {
   expect_bit_identical<2>({true, false, false, KernelType::cubic_spline, ViscositySwitch::balsara, KgcSurface::tangential});
   expect_bit_identical<3>({true, true, false, KernelType::cubic_spline, ViscositySwitch::balsara, KgcSurface::tangential});
+}
+// The limiter's Mach number well above the block's approach speeds, so that it scales every pair.
+TEST(PairCache, BitIdenticalWithTheViscosityLimiter) {
+  expect_bit_identical<2>({true, false, false, KernelType::cubic_spline, ViscositySwitch::balsara, KgcSurface::full, 0.5});
+  expect_bit_identical<3>({true, true, false, KernelType::cubic_spline, ViscositySwitch::none, KgcSurface::full, 0.5});
 }
 TEST(PairCache, BitIdenticalWithArtificialStressAndXsph3D) {
   expect_bit_identical<3>({false, true, true, KernelType::wendland_c2});
