@@ -352,6 +352,8 @@ def self_test():
     assert abs(lift - 2 * scene["length"] / c0) < 0.1 * 2 * scene["length"] / c0, (lift, 2 * scene["length"] / c0)
     assert history[-1][2] > 0.8 * scene["speed"], history[-1]
     assert row["max_plastic_strain"] == 0.0 and abs(row["energy_error"]) < 0.05, row
+    # The bulk viscosity's heat is a share of what the bar did not get back as motion.
+    assert 0.0 < row["bulk_viscosity_fraction"] < 1.0 - row["kinetic_fraction"], row
     # The wall: a node landing on it keeps no normal velocity; Coulomb takes mu dv_n of its radial
     # velocity while it slides, all of it when that is less (stick), none without friction.
     X = np.array([[1e-3, 0.0], [2e-3, 0.0], [3e-3, 2e-3]])   # two on the wall, one above
