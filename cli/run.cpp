@@ -3,7 +3,6 @@
 #include <omp.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <cmath>
 #include <iostream>
 #include <limits>
@@ -58,7 +57,6 @@ RunResult run_dimension(const scene::Scene& sc, const RunOptions& o, bool quiet)
   if (!o.restart) start_loop(rec, world, sc, at, loop, true, scratch);
   Progress progress(end_time, isatty(STDERR_FILENO) != 0, quiet);
   progress.start_at(world.steps());
-  const auto wall0 = std::chrono::steady_clock::now();
   LoopEnd end;
   {
     const StopOnSignal stop;
@@ -70,10 +68,10 @@ RunResult run_dimension(const scene::Scene& sc, const RunOptions& o, bool quiet)
     });
   }
   progress.finish();
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   rec.close();
 
-  const Measurement m = measure_end(sc, world, original, wall, end);
+  // The wall time of the whole run, across its restarts (LoopState::wall_time), as its step count is.
+  const Measurement m = measure_end(sc, world, original, loop.wall_time, end);
   write_summary(o.out / "summary.json", m.summary);
   if (!quiet) print_summary(std::cout, m.summary);
   const EndPlace place{"the run",

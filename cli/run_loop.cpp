@@ -214,10 +214,16 @@ LoopEnd step_until_end(coupling::World<D>& world, const scene::Scene& sc, LoopSt
   // last one took to write, so they cost under 2% of the run.
   using clock = std::chrono::steady_clock;
   auto last_save = clock::now();
+  const auto started = last_save;
+  const double wall_before = loop.wall_time;
+  const auto keep_wall_time = [&] {
+    loop.wall_time = wall_before + std::chrono::duration<double>(clock::now() - started).count();
+  };
   double save_seconds = 0.0;
   const double every_seconds = sc.output.checkpoint_every_seconds;
   auto timed_save = [&] {
     const auto start = clock::now();
+    keep_wall_time();
     save();
     last_save = clock::now();
     save_seconds = std::chrono::duration<double>(last_save - start).count();
@@ -273,6 +279,7 @@ LoopEnd step_until_end(coupling::World<D>& world, const scene::Scene& sc, LoopSt
     } catch (...) {
     }
   }
+  keep_wall_time();
   return end;
 }
 

@@ -30,6 +30,9 @@ struct LoopState {
   // The last frame and sample were written off schedule, only because the run stopped: a restart
   // from the checkpoint taken then drops them (output::Recorder::ResumePoint).
   bool extra_frame = false, extra_sample = false;
+  // s of wall-clock time spent stepping this loop, by every process that ran it: a run resumed from
+  // a checkpoint goes on from the time the checkpoint was taken at (step_until_end keeps it).
+  double wall_time = 0.0;
 
   // Every member by name, in checkpoint order: the checkpoint writes and reads these, value by value
   // (no raw struct bytes, no padding); a member added here is saved with it.
@@ -43,6 +46,7 @@ struct LoopState {
     f("end_time", s.end_time);
     f("extra_frame", s.extra_frame);
     f("extra_sample", s.extra_sample);
+    f("wall_time", s.wall_time);
   }
   void write(bytes::ByteWriter& out) const { bytes::write_members(out, *this); }
   static LoopState read(bytes::ByteReader& in) { return bytes::read_members<LoopState>(in, "the loop state"); }
@@ -110,7 +114,8 @@ struct LoopEnd {
 // to write a checkpoint every output.checkpoint_every_steps steps (without them, every
 // output.checkpoint_every_seconds of wall time, at least 50 times the last write's duration), at an
 // interruption, and at the natural end when checkpoint_at_end. An error is caught: the state reached is written as a last
-// frame and the error is returned as `failure`.
+// frame and the error is returned as `failure`. loop.wall_time grows by the time spent here, and holds
+// it up to the moment of each checkpoint when `save` is called.
 template <int D>
 LoopEnd step_until_end(coupling::World<D>& world, const scene::Scene& sc, LoopState& loop, output::Recorder& rec,
                        const Timeline& at, Progress& progress, bool checkpoint_at_end,

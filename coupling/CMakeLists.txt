@@ -1,7 +1,7 @@
 # The only place where the SPH target and the rigid solver meet.
 add_library(grit_coupling STATIC
   contact_model.cpp
-  penalty_contact.cpp
+  particle_contact.cpp
   stability_monitor.cpp
   surface_distance.cpp
   world.cpp)

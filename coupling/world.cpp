@@ -236,7 +236,8 @@ double World<D>::step() {
 }
 
 namespace {
-constexpr std::uint64_t state_magic = 0x3444574954495247ull;  // "GRITWD4" little-endian, version 4
+constexpr std::uint64_t state_magic = 0x3544574954495247ull;  // "GRITWD5" little-endian, version 5
+constexpr std::uint64_t state_magic_v4 = 0x3444574954495247ull;  // before the resting steps were kept
 constexpr std::uint64_t state_magic_v3 = 0x3344574954495247ull;  // before the layout-versioned energy budget
 constexpr std::uint64_t state_magic_v1 = 0x3144574954495247ull;  // before EnergyBudget::collision_loss
 constexpr std::uint64_t state_magic_v2 = 0x3244574954495247ull;  // before the energy ledger
@@ -254,6 +255,7 @@ std::vector<std::uint8_t> World<D>::save_state() const {
   out.value(last_dt_);
   out.value(time_);
   out.value(steps_);
+  out.value(resting_steps_);
   return out.take();
 }
 
@@ -270,6 +272,9 @@ void World<D>::restore_state(std::span<const std::uint8_t> bytes) {
   if (magic == state_magic_v3)
     throw std::runtime_error("checkpoint: a world state of an older grit (version 3, before the layout-versioned "
                              "energy budget): rerun from the start");
+  if (magic == state_magic_v4)
+    throw std::runtime_error("checkpoint: a world state of an older grit (version 4, before the resting steps were "
+                             "kept): rerun from the start");
   if (magic != state_magic) throw std::runtime_error("checkpoint: not a grit world state");
   if (in.value<std::uint32_t>() != D) throw std::runtime_error("checkpoint: saved from a world of another dimension");
   target_.restore_state(in);
@@ -281,8 +286,8 @@ void World<D>::restore_state(std::span<const std::uint8_t> bytes) {
   last_dt_ = in.value<double>();
   time_ = in.value<double>();
   steps_ = in.value<long>();
-  resting_ = rest_checked_ = false;  // checked again after the next step (a diagnostic count is not kept)
-  resting_steps_ = 0;
+  resting_steps_ = in.value<long>();
+  resting_ = rest_checked_ = false;  // checked again after the next step, which is stepped in full
   if (!in.done()) throw std::runtime_error("checkpoint: trailing bytes after the world state");
 }
 

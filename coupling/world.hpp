@@ -38,7 +38,7 @@
 #include <vector>
 
 #include "bytes/byte_stream.hpp"
-#include "coupling/penalty_contact.hpp"
+#include "coupling/particle_contact.hpp"
 #include "rigid/shape.hpp"
 #include "rigid/solver.hpp"
 #include "sph/target.hpp"
@@ -161,13 +161,13 @@ class World {
   Eigen::Vector3d linear_velocity(std::size_t k) const;
   Eigen::Vector3d angular_velocity(std::size_t k) const;
   double mass(std::size_t k) const;
-  const PenaltyContact<D>& contact() const { return contact_; }
+  const ParticleContact<D>& contact() const { return contact_; }
   const CouplingOptions& options() const { return options_; }
   double time() const { return time_; }
   long steps() const { return steps_; }
   bool in_contact() const { return !contact_.pairs().empty(); }
   // Steps (of steps()) in which the target rested: no SPH work (sph::Target::rest), since the
-  // world's start or its last restore.
+  // world's start (kept in its state: a restored world goes on counting).
   long resting_steps() const { return resting_steps_; }
   double last_time_step() const { return last_dt_; }
   // What set the last substep's dt, in words (a particle by its id, or an impactor by its name).
@@ -198,7 +198,7 @@ class World {
   std::unique_ptr<rigid::Solver> solver_;
   std::vector<ImpactorSetup> impactors_;
   std::vector<rigid::BodyId> bodies_;
-  PenaltyContact<D> contact_;
+  ParticleContact<D> contact_;
   std::vector<ImpactorState> states_;
   std::vector<Eigen::Vector3d> impulse_, angular_impulse_, v0_, w0_;
   double contact_dt_ = 0.0;

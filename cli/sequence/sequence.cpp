@@ -260,7 +260,6 @@ RunResult SequenceRun<D>::run() {
 
   const double end_time = sc_.end.time ? *sc_.end.time : sc_.end.max_time;
   Progress progress(end_time, isatty(STDERR_FILENO) != 0, quiet_);
-  const auto wall0 = std::chrono::steady_clock::now();
   LoopEnd end;
   bool inside = false;  // stopped inside an impact (interrupted): world_ holds its state
   {
@@ -269,9 +268,8 @@ RunResult SequenceRun<D>::run() {
       const Timeline at{clock_.time, static_cast<long>(clock_.steps), static_cast<int>(k + 1)};
       progress.restart(end_time, world_->steps(),
                        "impact " + std::to_string(k + 1) + "/" + std::to_string(impacts));
-      const auto impact0 = std::chrono::steady_clock::now();
       end = step_until_end(*world_, sc_, loop_, rec, at, progress, false, [&] { save(false); });
-      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - impact0).count();
+      const double wall = loop_.wall_time;  // of this impact, across restarts
       add_stage_seconds();
       if (end.end_reason == EndReason::interrupted) {
         inside = true;
@@ -289,6 +287,7 @@ RunResult SequenceRun<D>::run() {
       clock_.time += world_->time();
       clock_.steps += world_->steps();
       clock_.resting_steps += world_->resting_steps();
+      clock_.wall_time += wall;
       row.cumulative_eroded_mass = clock_.eroded_mass;
       row.cumulative_eroded_particles = clock_.eroded_particles;
       row.target_mass = sph::total_mass(carried, scratch_);
@@ -311,7 +310,8 @@ RunResult SequenceRun<D>::run() {
     }
   }
   progress.finish();
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  // The stepping's wall time, across restarts: the impacts ended and the one stopped inside.
+  const double wall = clock_.wall_time + (inside ? loop_.wall_time : 0.0);
   rec.close();
 
   // summary.json: the sequence as a whole (SequenceTotals), the last impact's kinematics.
@@ -322,7 +322,7 @@ RunResult SequenceRun<D>::run() {
   if (inside) {
     // Stopped inside an impact: what it has detached so far counts, nothing is removed yet.
     const sph::Particles<D>& p = world_->target().particles();
-    const Measurement m = measure_impact(wall, end);
+    const Measurement m = measure_impact(loop_.wall_time, end);
     s = m.summary;
     t.eroded_mass += m.erosion.eroded_mass;
     t.eroded_particles += m.erosion.eroded_particles;

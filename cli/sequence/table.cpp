@@ -84,7 +84,7 @@ std::vector<TableColumn> sequence_columns(const std::vector<SequenceRow>& rows, 
   integer("steps", "time steps of this impact", [](const SequenceRow& r) { return r.steps; });
   real("simulated_time", "s", "simulated time of this impact, from its launch", [](const SequenceRow& r) { return r.simulated_time; });
   real("end_time", "s", "time at its end on the sequence's clock (result.h5)", [](const SequenceRow& r) { return r.end_time; });
-  real("wall_time", "s", "wall-clock time of this impact (of its last start when it was resumed)",
+  real("wall_time", "s", "wall-clock time spent stepping this impact, across its restarts",
        [](const SequenceRow& r) { return r.wall_time; });
   return columns;
 }

@@ -132,7 +132,7 @@ std::vector<TableColumn> sweep_columns(const Plan& plan, const std::vector<Sweep
   columns.push_back({"end_reason", "", "why the run ended: end.time, end.after_contact, end.max_time or error", end_reasons});
   columns.push_back({"steps", "1", "time steps taken", steps});
   real("simulated_time", "s", "simulated time at the end", [](const Summary& s) { return s.simulated_time; });
-  real("wall_time", "s", "wall-clock time of the run (of its last start when it was resumed from its checkpoint)",
+  real("wall_time", "s", "wall-clock time spent stepping the run, across its restarts",
        [](const Summary& s) { return s.wall_time; });
   return columns;
 }

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -160,12 +161,18 @@ TEST(GritRun, RestartFromCheckpointEndsWhereTheUninterruptedRunEnds) {
   RunOptions second_half = straight;
   second_half.out = first_half.out;
   second_half.restart = first_half.out / "checkpoint.grit";
+  const auto resumed_at = std::chrono::steady_clock::now();
   ASSERT_EQ(grit::cli::run_scene(second_half), 0);
+  const double resumed_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - resumed_at).count();
 
   const std::string a = grit::testing::read_text(straight.out / "summary.json"), b = grit::testing::read_text(second_half.out / "summary.json");
-  for (const char* key : {"steps", "simulated_time_s", "rebound_velocity", "angular_velocity", "plastic_work",
-                          "contact_work", "target_internal"})
+  for (const char* key : {"steps", "resting_steps", "simulated_time_s", "rebound_velocity", "angular_velocity",
+                          "plastic_work", "contact_work", "target_internal"})
     EXPECT_EQ(member(a, key), member(b, key)) << key;
+  EXPECT_GT(std::stol(member(a, "resting_steps")), 0) << "the impactor flies a gap over a target at rest";
+  // The wall time counts the whole run too: the first half's, which the checkpoint carries, plus the
+  // second's, so more than the resumed process took in all (its stepping, set-up and output).
+  EXPECT_GT(std::stod(member(b, "wall_time_s")), resumed_seconds);
   // The same frames under the same names, and the same series rows: the frame and the sample the
   // first half wrote at its stop (1.3 us, off the 0.5 us schedule) are gone (issue 17).
   EXPECT_EQ(grit::testing::read_text(straight.out / "result.xdmf"), grit::testing::read_text(second_half.out / "result.xdmf"));

@@ -12,9 +12,9 @@
 
 using namespace grit;
 
-// The eight members and their padding: a member added to LoopState changes this and must join its
+// The nine members and their padding: a member added to LoopState changes this and must join its
 // field list (and this test's round trip) too.
-static_assert(sizeof(cli::LoopState) == 48, "LoopState changed: add the new member to LoopState::for_each_field");
+static_assert(sizeof(cli::LoopState) == 56, "LoopState changed: add the new member to LoopState::for_each_field");
 
 TEST(StateFields, LoopStateRoundTripsMemberByMember) {
   cli::LoopState s;
@@ -26,12 +26,13 @@ TEST(StateFields, LoopStateRoundTripsMemberByMember) {
   s.end_time = 6.5e-5;
   s.extra_frame = true;
   s.extra_sample = false;
+  s.wall_time = 3.75e3;
   bytes::ByteWriter out;
   s.write(out);
   std::size_t members = 0, listed = 0;
   cli::LoopState::for_each_field(s, [&](const char*, const auto& v) { members += sizeof(v), ++listed; });
   EXPECT_EQ(out.bytes().size(), sizeof(std::uint64_t) + members) << "the layout and the members' bytes only";
-  EXPECT_EQ(listed, 8u);
+  EXPECT_EQ(listed, 9u);
   bytes::ByteReader in(out.bytes());
   const cli::LoopState r = cli::LoopState::read(in);
   EXPECT_TRUE(in.done());
@@ -43,6 +44,7 @@ TEST(StateFields, LoopStateRoundTripsMemberByMember) {
   EXPECT_EQ(r.end_time, s.end_time);
   EXPECT_EQ(r.extra_frame, s.extra_frame);
   EXPECT_EQ(r.extra_sample, s.extra_sample);
+  EXPECT_EQ(r.wall_time, s.wall_time);
 }
 
 TEST(StateFields, EnergyBudgetRoundTripsLineByLine) {
@@ -100,11 +102,11 @@ std::size_t round_trip_members(std::size_t expected_members) {
 }  // namespace
 
 // Their members and padding: a member added to either changes these and must join its field list.
-static_assert(sizeof(cli::SequenceClock) == 96, "SequenceClock changed: add the new member to its for_each_field");
+static_assert(sizeof(cli::SequenceClock) == 104, "SequenceClock changed: add the new member to its for_each_field");
 static_assert(sizeof(cli::SequenceRow) == 304, "SequenceRow changed: add the new member to its for_each_field");
 
 TEST(StateFields, SequenceClockRoundTripsMemberByMember) {
-  EXPECT_EQ(round_trip_members<cli::SequenceClock>(12), sizeof(cli::SequenceClock));
+  EXPECT_EQ(round_trip_members<cli::SequenceClock>(13), sizeof(cli::SequenceClock));
 }
 
 TEST(StateFields, SequenceRowRoundTripsMemberByMember) {

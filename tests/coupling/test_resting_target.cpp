@@ -127,7 +127,9 @@ TEST(RestingTargetRestart, ContinuesBitIdenticallyFromACheckpointInFlight) {
   const long flight = step_to_first_contact(straight, 5000);
   for (int s = 0; s < 300; ++s) straight.step();
   while (resumed.steps() < straight.steps()) resumed.step();
-  EXPECT_EQ(resumed.resting_steps(), flight - 100 - 1) << "the first step after the restore checks again";
+  // The count goes on from the checkpoint's 99; the first step after the restore checks again (in full).
+  EXPECT_EQ(resumed.resting_steps(), flight - 2);
+  EXPECT_EQ(straight.resting_steps(), flight - 1);
   EXPECT_EQ(differences(resumed, straight), "");
 }
 

@@ -280,7 +280,9 @@ TEST(SequenceRestart, InterruptedInTheMiddleEndsWithTheUninterruptedTable) {
   again.scene = scene_file;
   again.out = halves;
   again.restart = halves / "checkpoint.grit";
+  const auto resumed_at = std::chrono::steady_clock::now();
   const RunResult resumed = run_scene_result(again, true);
+  const double resumed_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - resumed_at).count();
   ASSERT_EQ(resumed.exit_code, 0);
   const auto a = csv_rows(straight / "sequence.csv"), b = csv_rows(halves / "sequence.csv");
   ASSERT_EQ(a.size(), 3u);
@@ -290,7 +292,16 @@ TEST(SequenceRestart, InterruptedInTheMiddleEndsWithTheUninterruptedTable) {
       if (name != "wall_time [s]") {
         EXPECT_EQ(value, b[k].at(name)) << "impact " << k + 1 << ", " << name;
       }
-  EXPECT_EQ(resumed.summary.steps, read_summary(straight / "summary.json").steps);
+  const Summary whole = read_summary(straight / "summary.json");
+  EXPECT_EQ(resumed.summary.steps, whole.steps);
+  // The resting steps and the wall time count the whole sequence across the restart: every resting
+  // step of the uninterrupted run but the one the restore re-checks in full (if it stopped in flight);
+  // the time to the stop, which the checkpoint carries, plus the resumed process's stepping: more
+  // than that process took in all.
+  EXPECT_GT(whole.resting_steps, 0) << "the first impactor flies a gap over a target at rest";
+  EXPECT_GE(resumed.summary.resting_steps, whole.resting_steps - 1);
+  EXPECT_LE(resumed.summary.resting_steps, whole.resting_steps);
+  EXPECT_GT(resumed.summary.wall_time, resumed_seconds);
 
   // The sequence is complete: its last checkpoint says so.
   try {

@@ -1,4 +1,4 @@
-#include "coupling/penalty_contact.hpp"
+#include "coupling/particle_contact.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -22,7 +22,7 @@ SurfacePoint distance_to(const rigid::Shape& shape, const Eigen::Vector3d& q_bod
 }  // namespace
 
 template <int D>
-PenaltyContact<D>::PenaltyContact(const ContactModel& model, double density, double p_wave_speed, double dx,
+ParticleContact<D>::ParticleContact(const ContactModel& model, double density, double p_wave_speed, double dx,
                                   std::size_t impactors)
     : model_(model) {
   model_.validate();
@@ -35,13 +35,13 @@ PenaltyContact<D>::PenaltyContact(const ContactModel& model, double density, dou
 }
 
 template <int D>
-double PenaltyContact<D>::time_step_limit(double particle_mass) const {
+double ParticleContact<D>::time_step_limit(double particle_mass) const {
   if (model_.law == ContactLaw::kinematic) return std::numeric_limits<double>::infinity();
   return model_.time_step_factor * std::sqrt(particle_mass / stiffness_);
 }
 
 template <int D>
-void PenaltyContact<D>::apply(sph::Particles<D>& p, const sph::NeighbourGrid<D>& grid, double slack,
+void ParticleContact<D>::apply(sph::Particles<D>& p, const sph::NeighbourGrid<D>& grid, double slack,
                               std::span<const ImpactorState> impactors, double last_dt, double dt) {
   pairs_.clear();
   spring_energy_ = damping_power_ = friction_power_ = deepest_ = 0.0;
@@ -145,7 +145,7 @@ void PenaltyContact<D>::apply(sph::Particles<D>& p, const sph::NeighbourGrid<D>&
 }
 
 template <int D>
-void PenaltyContact<D>::save_state(bytes::ByteWriter& out) const {
+void ParticleContact<D>::save_state(bytes::ByteWriter& out) const {
   out.value<std::uint64_t>(history_.size());
   for (const auto& h : history_) out.array(h);
   out.array(loads_);
@@ -158,7 +158,7 @@ void PenaltyContact<D>::save_state(bytes::ByteWriter& out) const {
 }
 
 template <int D>
-void PenaltyContact<D>::restore_state(bytes::ByteReader& in) {
+void ParticleContact<D>::restore_state(bytes::ByteReader& in) {
   if (in.value<std::uint64_t>() != history_.size())
     throw std::runtime_error("checkpoint: friction was not on for this contact");
   for (auto& h : history_) in.array(h);
@@ -171,7 +171,7 @@ void PenaltyContact<D>::restore_state(bytes::ByteReader& in) {
   deepest_particle_ = in.value<sph::Index>();
 }
 
-template class PenaltyContact<2>;
-template class PenaltyContact<3>;
+template class ParticleContact<2>;
+template class ParticleContact<3>;
 
 }  // namespace grit::coupling

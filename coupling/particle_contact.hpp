@@ -55,10 +55,10 @@ struct grit::bytes::bitwise<grit::coupling::ContactPair> : std::true_type {};
 namespace grit::coupling {
 
 template <int D>
-class PenaltyContact {
+class ParticleContact {
  public:
   // stiffness from the target: k_n = factor rho0 c^2 dx^(D-2), c its P-wave speed.
-  PenaltyContact(const ContactModel& model, double density, double p_wave_speed, double dx,
+  ParticleContact(const ContactModel& model, double density, double p_wave_speed, double dx,
                  std::size_t impactors);
 
   // Finds the pairs (candidates from the grid's lists, widened by `slack`, the distance particles
