@@ -248,6 +248,7 @@ void Target<D>::save_state(bytes::ByteWriter& out) const {
   out.value(steps_);
   out.value(clamp_impulse_);
   out.value(gravity_work_);
+  timers_.write(out);
 }
 
 template <int D>
@@ -259,6 +260,7 @@ void Target<D>::restore_state(bytes::ByteReader& in) {
   steps_ = in.value<long>();
   clamp_impulse_ = in.value<Vec<D>>();
   gravity_work_ = in.value<double>();
+  timers_.read(in);
   if (!listed_position_.empty()) build_neighbour_lists(listed_position_);
 }
 

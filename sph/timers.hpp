@@ -6,10 +6,13 @@
 #include <array>
 #include <cstddef>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "bytes/byte_stream.hpp"
+#include "bytes/fnv1a.hpp"
 #include "sph/effect.hpp"
 
 namespace grit::sph {
@@ -100,12 +103,31 @@ class Timers {
     return s;
   }
 
+  // For checkpoints: a resumed run's stage times go on from the checkpoint's, as its steps do.
+  // Stored after the stage table's names, so a table that changed is refused, never misread.
+  void write(bytes::ByteWriter& out) const {
+    out.value(stage_list());
+    for (const Slot& slot : slots_) out.value(slot.seconds), out.value(slot.calls);
+  }
+  void read(bytes::ByteReader& in) {
+    if (in.value<std::uint64_t>() != stage_list())
+      throw std::runtime_error("checkpoint: the stage timers were written with another list of stages (by another "
+                               "version of grit): rerun from the start");
+    for (Slot& slot : slots_) slot.seconds = in.value<double>(), slot.calls = in.value<long>();
+  }
+
  private:
   struct Slot {
     double seconds = 0.0;
     long calls = 0;
   };
   std::array<Slot, kStageCount> slots_{};
+
+  static std::uint64_t stage_list() {
+    std::uint64_t hash = bytes::fnv1a64_offset_basis;
+    for (const StageInfo& stage : kStageTable) hash = bytes::fnv1a64_chars(stage.name, bytes::fnv1a64_chars("/", hash));
+    return hash;
+  }
 };
 
 }  // namespace grit::sph

@@ -28,7 +28,8 @@ namespace grit::cli {
 
 namespace {
 
-constexpr std::uint64_t sequence_magic = 0x3451455354495247ull;  // "GRITSEQ4" (clock, rows and LoopState by their field lists)
+constexpr std::uint64_t sequence_magic = 0x3551455354495247ull;  // "GRITSEQ5": with the stage times of the impacts ended
+constexpr std::uint64_t sequence_magic_v4 = 0x3451455354495247ull;  // "GRITSEQ4": clock, rows and LoopState by their field lists
 constexpr std::uint64_t sequence_magic_v3 = 0x3351455354495247ull;  // "GRITSEQ3": clock and rows as raw struct bytes
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
@@ -115,6 +116,8 @@ class SequenceRun {
     for (const SequenceRow& row : rows_) bytes::write_members(out, row);
     out.value<std::uint64_t>(profiles_.rows.size());
     for (const auto& row : profiles_.rows) out.array(row);
+    out.value<std::uint64_t>(stage_seconds_.size());
+    for (const auto& [name, seconds] : stage_seconds_) out.text(name), out.value(seconds);
     out.value<std::uint8_t>(complete ? 1 : 0);
     if (!complete) {
       sph::write_fields(out, launch_particles_);
@@ -131,6 +134,9 @@ class SequenceRun {
     if (magic == sequence_magic_v3)
       throw std::runtime_error(origin + ": a sequence checkpoint of an older grit (format 3, rows as raw bytes): "
                                         "rerun the sequence from the start");
+    if (magic == sequence_magic_v4)
+      throw std::runtime_error(origin + ": a sequence checkpoint of an older grit (format 4, without the stage "
+                                        "times): rerun the sequence from the start");
     if (magic != sequence_magic)
       throw std::runtime_error(origin + ": not a checkpoint of a grit sequence (this scene has [sequence])");
     check_scene_hash(origin, in.value<std::uint64_t>(), sc_);
@@ -144,6 +150,14 @@ class SequenceRun {
     const auto profile_count = in.value<std::uint64_t>();
     profiles_.rows.assign(profile_count, {});
     for (auto& row : profiles_.rows) in.array(row);
+    stage_seconds_.clear();
+    const auto stage_count = in.value<std::uint64_t>();
+    if (stage_count > sph::kStageCount)
+      throw std::runtime_error(origin + ": the sequence's state is damaged (" + std::to_string(stage_count) + " stages)");
+    for (std::uint64_t k = 0; k < stage_count; ++k) {
+      std::string name = in.text();
+      stage_seconds_[name] = in.value<double>();
+    }
     const bool complete = in.value<std::uint8_t>() != 0;
     if (complete)
       throw std::runtime_error(origin + ": the sequence is complete (" + std::to_string(clock_.impact) +
@@ -239,7 +253,7 @@ class SequenceRun {
   std::unique_ptr<coupling::World<D>> world_;
   LoopState loop_;
   std::vector<double> scratch_;  // of the sums over particles
-  std::map<std::string, double> stage_seconds_;  // summed over the impacts of this start
+  std::map<std::string, double> stage_seconds_;  // summed over the impacts ended, across restarts
   Summary last_;                                 // of the last impact that ended
   std::size_t final_particles_ = 0;              // the target after it
   double final_mass_ = 0.0;

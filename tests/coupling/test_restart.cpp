@@ -65,13 +65,19 @@ TEST_P(Restart, ContinuesBitIdenticallyMidImpact) {
   for (int s = 0; s < 120; ++s) straight.step();
   ASSERT_TRUE(straight.in_contact()) << "the checkpoint must fall inside the contact";
   const std::vector<std::uint8_t> state = straight.save_state();
+  const double stage_seconds = straight.target().timers().total_seconds();
   for (int s = 0; s < 80; ++s) straight.step();
 
   coupling::World<2> resumed = make_world(GetParam(), 0.2);
   resumed.restore_state(state);
   EXPECT_TRUE(resumed.in_contact());
+  // The stage timers go on from the checkpoint's (summary.json's time_per_stage_s of a resumed run).
+  EXPECT_EQ(resumed.target().timers().total_seconds(), stage_seconds);
   for (int s = 0; s < 80; ++s) resumed.step();
   expect_same(straight, resumed);
+  for (const sph::StageInfo& stage : sph::kStageTable)
+    EXPECT_EQ(resumed.target().timers().calls(stage.stage), straight.target().timers().calls(stage.stage)) << stage.name;
+  EXPECT_GT(resumed.target().timers().calls(sph::Stage::mls_density), 20) << "every 7 steps, across the restart";
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, Restart, ::testing::Values("reference", "bullet", "ode"));
