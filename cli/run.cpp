@@ -100,9 +100,9 @@ int run_scene(const RunOptions& o) { return run_scene_result(o).exit_code; }
 int check_scene(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
   const scene::Scene sc = scene::load_scene(file, overrides);
   for (const auto& w : sc.warnings) std::cerr << "grit: warning: " << w << "\n";
-  std::cout << file.string() << ": ok (" << sc.dimension << "D, " << sc.target.particle_total() << " particles, "
-            << sc.impactors.size() << " impactor(s), rigid backend " << sc.rigid_backend << ", scene hash "
-            << sc.hash_hex() << ")\n";
+  std::cout << file.string() << ": ok (" << sc.dimension << "D, " << sc.target.particle_total() << " particles, h/dx "
+            << sc.target.model.numerics.smoothing_ratio << ", " << sc.impactors.size() << " impactor(s), rigid backend "
+            << sc.rigid_backend << ", scene hash " << sc.hash_hex() << ")\n";
   if (sc.sequence) print_sequence_plan(std::cout, sc);
   return 0;
 }

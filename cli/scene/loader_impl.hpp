@@ -116,6 +116,12 @@ class Loader {
   Problems problems_;
   std::vector<const toml::node*> impactor_nodes_;  // the [[impactor]] table of each scene_.impactors entry
   Scene scene_;
+  // numerics.smoothing_reach_exponent and its reference spacing (read_numerics), applied to h / dx
+  // once the target's spacing is known (read_target: apply_smoothing_reach).
+  double reach_exponent_ = 0.0;
+  std::optional<double> reference_spacing_;
+  const toml::node* reach_node_ = nullptr;
+  void apply_smoothing_reach(const toml::node* resolution_node);
   MaterialsFile materials_;
   toml::table material_table_;
 };

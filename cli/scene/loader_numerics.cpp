@@ -9,6 +9,17 @@ void Loader::read_numerics() {
   sph::Numerics& num = scene_.target.model.numerics;
   num.kernel = sph::parse_kernel(n.string("kernel"));
   num.smoothing_ratio = n.real("smoothing_ratio");
+  reach_exponent_ = n.real("smoothing_reach_exponent");
+  reach_node_ = n.node("smoothing_reach_exponent");
+  if (n.has("smoothing_reference_spacing")) reference_spacing_ = n.real("smoothing_reference_spacing");
+  if (reach_exponent_ > 0.0 && !reference_spacing_)
+    problem(reach_node_, "key 'numerics.smoothing_reach_exponent' = " + number_text(reach_exponent_) +
+                             " needs key 'numerics.smoothing_reference_spacing' (m): the spacing at which h/dx = "
+                             "numerics.smoothing_ratio");
+  if (reach_exponent_ == 0.0 && reference_spacing_)
+    problem(n.node("smoothing_reference_spacing"),
+            "key 'numerics.smoothing_reference_spacing' has no effect without numerics.smoothing_reach_exponent > 0: "
+            "remove it, or set the exponent (0.5: h ~ dx^(1/2))");
   num.cfl = n.real("cfl");
   num.acceleration_factor = n.real("acceleration_factor");
   num.viscosity_alpha = n.real("viscosity_alpha");
@@ -29,6 +40,24 @@ void Loader::read_numerics() {
   scene_.substeps = static_cast<int>(n.integer("substeps"));
   scene_.preset = n.string("preset");
   warn_inactive_keys(n, "numerics");
+}
+
+void Loader::apply_smoothing_reach(const toml::node* resolution_node) {
+  if (!(reach_exponent_ > 0.0) || !reference_spacing_) return;
+  sph::Numerics& num = scene_.target.model.numerics;
+  const double dx = scene_.target.resolution;
+  if (!(dx > 0.0)) return;  // refused by the schema
+  const double ratio = num.smoothing_ratio * std::pow(*reference_spacing_ / dx, reach_exponent_);
+  if (!(ratio >= 1.0 && ratio <= 2.0)) {
+    problem(resolution_node ? resolution_node : reach_node_,
+            "h/dx = numerics.smoothing_ratio (" + number_text(num.smoothing_ratio) +
+                ") x (numerics.smoothing_reference_spacing / target.resolution)^numerics.smoothing_reach_exponent = " +
+                number_text(num.smoothing_ratio) + " x (" + number_text(*reference_spacing_) + " / " +
+                number_text(dx) + ")^" + number_text(reach_exponent_) + " = " + number_text(ratio) +
+                ": accepted 1 <= h/dx <= 2 (a finer spacing needs a finer reference spacing or a smaller exponent)");
+    return;
+  }
+  num.smoothing_ratio = ratio;
 }
 
 void Loader::read_contact() {

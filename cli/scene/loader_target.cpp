@@ -11,6 +11,7 @@ void Loader::read_target() {
   target.dimension = D;
   target.resolution = t.real("resolution");
   target.model.numerics.particle_spacing = target.resolution;
+  apply_smoothing_reach(t.node("resolution"));
   if (t.has("body")) {
     read_bodies(t);
   } else {

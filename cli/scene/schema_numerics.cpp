@@ -16,7 +16,27 @@ void numerics_keys(std::vector<KeySpec>& s) {
           .def("\"cubic_spline\"")
           .one_of({"cubic_spline", "wendland_c2"})
           .doc("SPH kernel."));
-  add(Key("numerics.smoothing_ratio", T::real).unit("-").def("1.3").ge(1).le(2).doc("h / dx."));
+  add(Key("numerics.smoothing_ratio", T::real)
+          .unit("-")
+          .def("1.3")
+          .ge(1)
+          .le(2)
+          .doc("h / dx; with numerics.smoothing_reach_exponent, h / dx at numerics.smoothing_reference_spacing."));
+  add(Key("numerics.smoothing_reach_exponent", T::real)
+          .unit("-")
+          .def("0.0")
+          .ge(0)
+          .lt(1)
+          .doc("E: the kernel's reach in spacings grows as the spacing falls, h / dx = smoothing_ratio (dx_ref / "
+               "dx)^E with dx_ref = numerics.smoothing_reference_spacing, so h ~ dx^(1 - E). 0: a fixed h / dx. "
+               "SPH's discretisation error converges only if h / dx grows as dx falls; E = 1/2 is the classical "
+               "path (docs/energy.md section 4d). The resulting h / dx must lie in [1, 2]."));
+  add(Key("numerics.smoothing_reference_spacing", T::real)
+          .unit("m")
+          .optional("none: needed only with numerics.smoothing_reach_exponent > 0")
+          .gt(0)
+          .doc("dx_ref: the spacing at which h / dx = numerics.smoothing_ratio when the reach grows "
+               "(numerics.smoothing_reach_exponent)."));
   add(Key("numerics.cfl", T::real).unit("-").def("0.25").gt(0).le(1).doc("dt <= cfl h / (c + |v|)."));
   add(Key("numerics.acceleration_factor", T::real)
           .unit("-")

@@ -14,6 +14,7 @@ grit_test(grit_scene_tests
     fuzz_test.cpp
     presets_test.cpp
     contact_law_test.cpp
+    smoothing_reach_test.cpp
   LIBS grit_scene)
 target_compile_definitions(grit_scene_tests PRIVATE
   GRIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
