@@ -89,6 +89,8 @@ void TargetModel::validate() const {
   require(n.kgc_min_conditioning >= 0.0 && n.kgc_min_conditioning < 1.0,
           "numerics.kgc_min_conditioning must lie in [0, 1)");
   require(n.kgc_min_fill >= 0.0 && n.kgc_min_fill < 1.0, "numerics.kgc_min_fill must lie in [0, 1)");
+  require(n.kgc_min_direction_fill >= 0.0 && n.kgc_min_direction_fill < 1.0,
+          "numerics.kgc_min_direction_fill must lie in [0, 1)");
   const Effects& e = effects;
   material.validate(e.plasticity, e.damage, e.thermal_softening);
   for (const EffectInfo& row : kEffectTable) {

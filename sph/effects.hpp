@@ -130,9 +130,12 @@ struct Numerics {
   // faster, (D + 1) doubles more per neighbour; off, the same results bit for bit.
   bool pair_cache = true;
   // KGC falls back to the plain gradient where det(M)/(tr(M)/D)^D (1 on a full isotropic support)
-  // is below this, or where tr(M)/D (1 on a full support) is below kgc_min_fill.
+  // is below this, or where tr(M)/D (1 on a full support) is below kgc_min_fill; and, in that
+  // direction only, along each eigenvector of M whose eigenvalue is below kgc_min_direction_fill
+  // (across a sheet one particle thick: sph/kernel_correction.cpp).
   double kgc_min_conditioning = 0.05;
   double kgc_min_fill = 0.2;
+  double kgc_min_direction_fill = 0.0;  // off; 0.1 takes only sheets one particle thick
   KgcSurface kgc_surface = KgcSurface::full;
 
   double smoothing_length() const { return smoothing_ratio * particle_spacing; }

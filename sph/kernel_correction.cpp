@@ -1,5 +1,6 @@
 #include "sph/kernel_correction.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <cmath>
 
@@ -7,7 +8,31 @@ namespace grit::sph {
 
 namespace {
 
+// Whether every eigenvalue of the symmetric M is at least `fill`, by Gershgorin's discs (the bulk,
+// M ~ I); false says only that it may not be.
+template <int D>
+bool surely_filled_in_every_direction(const Mat<D>& M, double fill) {
+  for (int r = 0; r < D; ++r) {
+    double off = 0.0;
+    for (int c = 0; c < D; ++c)
+      if (c != r) off += std::abs(M(r, c));
+    if (M(r, r) - off < fill) return false;
+  }
+  return true;
+}
+
 // B_i from M_i, or the identity where M_i is ill-conditioned; true for a fallback.
+// The whole-matrix guards (fill tr(M)/D, conditioning det(M)/(tr(M)/D)^D) pass a support that is
+// full in all directions but one: a flange or a chip one or two particles thick, whose two faces'
+// truncations cancel in the surface term z, so that the tangential variant does not see it either.
+// There M's eigenvalue along the sheet's normal falls towards 0 and M^-1 amplified the gradient
+// across it by 1/lambda (80 times at the rim of a copper bar at 250 m/s, which then diverged:
+// docs/energy.md section 4j). So along an eigenvector of M whose eigenvalue is below
+// kgc_min_direction_fill, B acts as the plain gradient, as the fallback does for the whole matrix.
+// At h/dx 1.3 (cubic spline, 3D) that eigenvalue is 0.001-0.03 across a sheet one particle thick,
+// 0.3-0.5 across one two thick, 0.5 at a flat face and 0.21 at a lattice corner: 0.1 touches only
+// the first. Off (0) by default until what it changes in the fracture cases is measured (a 2D debris
+// line is such a sheet); where no direction is short of it, B = M^-1 as before, to the bit.
 template <int D>
 bool invert(const Mat<D>& M, const Numerics& num, Mat<D>& B) {
   const double mean = M.trace() / D;
@@ -16,6 +41,18 @@ bool invert(const Mat<D>& M, const Numerics& num, Mat<D>& B) {
   if (mean < num.kgc_min_fill || !(conditioning >= num.kgc_min_conditioning)) {
     B.setIdentity();
     return true;
+  }
+  const double direction_fill = num.kgc_min_direction_fill;
+  if (direction_fill > 0.0 && !surely_filled_in_every_direction<D>(M, direction_fill)) {
+    Eigen::SelfAdjointEigenSolver<Mat<D>> eigen;
+    eigen.computeDirect(M);
+    const Vec<D> lambda = eigen.eigenvalues();
+    if (lambda.minCoeff() < direction_fill) {
+      Vec<D> inverse_or_plain;
+      for (int k = 0; k < D; ++k) inverse_or_plain[k] = lambda[k] >= direction_fill ? 1.0 / lambda[k] : 1.0;
+      B = eigen.eigenvectors() * inverse_or_plain.asDiagonal() * eigen.eigenvectors().transpose();
+      return false;
+    }
   }
   B = M.inverse();
   return false;

@@ -36,6 +36,7 @@ void Loader::read_numerics() {
   num.pair_cache = n.boolean("pair_cache");
   num.kgc_min_conditioning = n.real("kgc_min_conditioning");
   num.kgc_min_fill = n.real("kgc_min_fill");
+  num.kgc_min_direction_fill = n.real("kgc_min_direction_fill");
   num.kgc_surface = sph::parse_kgc_surface(n.string("kgc_surface"));
   scene_.substeps = static_cast<int>(n.integer("substeps"));
   scene_.preset = n.string("preset");

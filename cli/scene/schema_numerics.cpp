@@ -134,6 +134,16 @@ void numerics_keys(std::vector<KeySpec>& s) {
           .lt(1)
           .with({"kernel_gradient_correction"})
           .doc("KGC falls back to the plain gradient where tr(M)/D is below this."));
+  add(Key("numerics.kgc_min_direction_fill", T::real)
+          .unit("-")
+          .def("0.0")
+          .ge(0)
+          .lt(1)
+          .with({"kernel_gradient_correction"})
+          .doc("KGC takes the plain gradient along each eigenvector of M whose eigenvalue is below this, and "
+               "corrects the other directions: across a sheet one particle thick (0.001-0.03 at h/dx 1.3), "
+               "where M^-1 would amplify the gradient 1/lambda times; a flat face has 0.5, a lattice corner 0.21, "
+               "so 0.1 takes only such sheets. 0: off (the default until its effect on fracture is measured)."));
   add(Key("numerics.kgc_surface", T::string)
           .def("\"full\"")
           .one_of({"full", "tangential"})

@@ -72,6 +72,7 @@ TEST(SceneSchema, DefaultsAreThoseOfSphNumericsAndContactModel) {
   EXPECT_EQ(a.neighbour_skin_ratio, b.neighbour_skin_ratio);
   EXPECT_EQ(a.kgc_min_conditioning, b.kgc_min_conditioning);
   EXPECT_EQ(a.kgc_min_fill, b.kgc_min_fill);
+  EXPECT_EQ(a.kgc_min_direction_fill, b.kgc_min_direction_fill);
   const coupling::ContactModel c = s.contact, d{};
   EXPECT_EQ(c.distance_ratio, d.distance_ratio);
   EXPECT_EQ(c.stiffness_factor, d.stiffness_factor);

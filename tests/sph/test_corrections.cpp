@@ -4,6 +4,8 @@
 // arithmetic; the tolerances are round-off amplified by the conditioning of the small matrices.
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -144,6 +146,65 @@ TEST(KernelGradientCorrection, IllConditionedFallsBackToIdentity) {
   Array<Mat<2>> B;
   EXPECT_EQ(compute_gradient_correction(p, grid, model.numerics, B), 3u);
   for (const auto& b : B) EXPECT_EQ(b, Mat<2>::Identity());
+}
+
+// A flange one particle thick (a 3D lattice sheet, jittered across by +-0.2 dx): its support is full
+// along the sheet and nearly empty across it, so M's normal eigenvalue is a few hundredths while the
+// whole-matrix guards (fill and conditioning) pass on most of its particles. B must act as the plain gradient across the sheet
+// (B n = n) and stay bounded, not amplify the normal gradient by 1/lambda, and still correct the
+// in-plane gradient: a linear field in the sheet's plane is reproduced exactly.
+TEST(KernelGradientCorrection, ASheetOneParticleThickTakesThePlainGradientAcrossIt) {
+  const double dx = 1e-3;
+  auto model = test_models::elastic_model(1000.0, 1e9, 0.3, dx);
+  model.numerics.kgc_min_direction_fill = 0.1;
+  Particles<3> p = lattice_block<3>(Vec<3>::Zero(), Vec<3>(11 * dx, dx, 11 * dx), dx, 1000.0);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (std::size_t i = 0; i < p.size(); ++i) p.position[i][1] += 0.2 * dx * u(rng);
+  NeighbourGrid<3> grid;
+  const double h = model.numerics.smoothing_length();
+  grid.build(p.position, 2.0 * h);
+  Array<Mat<3>> B;
+  compute_gradient_correction(p, grid, model.numerics, B);
+  const Vec<3> n(0, 1, 0);
+  std::size_t checked = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec<3> xi = p.position[i];
+    if (std::min({xi[0], xi[2], 11 * dx - xi[0], 11 * dx - xi[2]}) < 2.0 * h) continue;  // full in-plane support
+    // The matrix the guards see: its normal eigenvalue is small, and the whole-matrix guards pass.
+    Mat<3> M = Mat<3>::Zero();
+    for (Index j : grid.neighbours(i)) {
+      const Vec<3> xji = p.position[j] - xi;
+      M += p.mass[j] / p.density[i] * (-gradient_factor<CubicSpline<3>>(xji.squaredNorm(), h)) * xji * xji.transpose();
+    }
+    const Eigen::SelfAdjointEigenSolver<Mat<3>> eigen(M);
+    ASSERT_LT(eigen.eigenvalues().minCoeff(), model.numerics.kgc_min_direction_fill) << "the case must be a thin sheet";
+    ASSERT_GE(M.trace() / 3, model.numerics.kgc_min_fill) << "and pass the whole-matrix fill guard";
+    if (M.determinant() / std::pow(M.trace() / 3, 3) < model.numerics.kgc_min_conditioning) {
+      EXPECT_EQ(B[i], Mat<3>::Identity()) << "the whole-matrix fallback";
+      continue;
+    }
+    // Across the sheet (along M's weak eigenvector) B is the identity; nowhere does it amplify more
+    // than 1 / kgc_min_direction_fill.
+    const Vec<3> weak = eigen.eigenvectors().col(0);
+    EXPECT_LT((B[i] * weak - weak).norm(), 1e-12) << "particle " << i;
+    EXPECT_LE(B[i].operatorNorm(), 1.0 / model.numerics.kgc_min_direction_fill + 1e-12) << "particle " << i;
+    EXPECT_GT(std::abs(weak.dot(n)), 0.9) << "the weak direction is the sheet's normal";
+    // Along the sheet, M^-1: B M e = e for the other two eigenvectors.
+    for (int k = 1; k < 3; ++k) {
+      const Vec<3> e = eigen.eigenvectors().col(k);
+      EXPECT_LT((B[i] * (M * e) - e).norm(), 1e-10) << "particle " << i;
+    }
+    ++checked;
+  }
+  EXPECT_GT(checked, 10u);
+  // Off (the default), the same sheet keeps M^-1 and its amplification across it.
+  model.numerics.kgc_min_direction_fill = 0.0;
+  Array<Mat<3>> plain;
+  compute_gradient_correction(p, grid, model.numerics, plain);
+  double largest = 0.0;
+  for (const Mat<3>& b : plain) largest = std::max(largest, b.operatorNorm());
+  EXPECT_GT(largest, 1.0 / 0.1) << "what the option removes";
 }
 
 TEST(MlsDensity, LinearDensityExact2DCubic) { mls_reproduces_linear_density<2>(KernelType::cubic_spline); }
