@@ -23,7 +23,7 @@ bool surely_filled_in_every_direction(const Mat<D>& M, double fill) {
 
 // B_i from M_i, or the identity where M_i is ill-conditioned; true for a fallback.
 // The whole-matrix guards (fill tr(M)/D, conditioning det(M)/(tr(M)/D)^D) pass a support that is
-// full in all directions but one: a flange or a chip one or two particles thick, whose two faces'
+// full in all directions but one: a flange or a chip one particle thick, whose two faces'
 // truncations cancel in the surface term z, so that the tangential variant does not see it either.
 // There M's eigenvalue along the sheet's normal falls towards 0 and M^-1 amplified the gradient
 // across it by 1/lambda (80 times at the rim of a copper bar at 250 m/s, which then diverged:
