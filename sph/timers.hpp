@@ -6,13 +6,11 @@
 #include <array>
 #include <cstddef>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "bytes/byte_stream.hpp"
-#include "bytes/fnv1a.hpp"
 #include "sph/effect.hpp"
 
 namespace grit::sph {
@@ -103,18 +101,14 @@ class Timers {
     return s;
   }
 
-  // For checkpoints: a resumed run's stage times go on from the checkpoint's, as its steps do.
-  // Stored after the stage table's names, so a table that changed is refused, never misread.
-  void write(bytes::ByteWriter& out) const {
-    out.value(stage_list());
-    for (const Slot& slot : slots_) out.value(slot.seconds), out.value(slot.calls);
+  // For checkpoints: a resumed run's stage times go on from the checkpoint's, as its steps do. One
+  // member per stage, named by kStageTable, so a table that changed is refused, never misread.
+  template <class Self, class F>
+  static void for_each_field(Self& t, F&& f) {
+    for (std::size_t k = 0; k < kStageCount; ++k) f(kStageTable[k].name.data(), t.slots_[k]);
   }
-  void read(bytes::ByteReader& in) {
-    if (in.value<std::uint64_t>() != stage_list())
-      throw std::runtime_error("checkpoint: the stage timers were written with another list of stages (by another "
-                               "version of grit): rerun from the start");
-    for (Slot& slot : slots_) slot.seconds = in.value<double>(), slot.calls = in.value<long>();
-  }
+  void write(bytes::ByteWriter& out) const { bytes::write_members(out, *this); }
+  void read(bytes::ByteReader& in) { *this = bytes::read_members<Timers>(in, "the stage timer list"); }
 
  private:
   struct Slot {
@@ -122,12 +116,6 @@ class Timers {
     long calls = 0;
   };
   std::array<Slot, kStageCount> slots_{};
-
-  static std::uint64_t stage_list() {
-    std::uint64_t hash = bytes::fnv1a64_offset_basis;
-    for (const StageInfo& stage : kStageTable) hash = bytes::fnv1a64_chars(stage.name, bytes::fnv1a64_chars("/", hash));
-    return hash;
-  }
 };
 
 }  // namespace grit::sph

@@ -300,7 +300,6 @@ RunResult SequenceRun<D>::run() {
       clock_.time += world_->time();
       clock_.steps += world_->steps();
       clock_.resting_steps += world_->resting_steps();
-      clock_.wall_time += wall;
       row.cumulative_eroded_mass = clock_.eroded_mass;
       row.cumulative_eroded_particles = clock_.eroded_particles;
       row.target_mass = sph::total_mass(carried, scratch_);
@@ -323,8 +322,9 @@ RunResult SequenceRun<D>::run() {
     }
   }
   progress.finish();
-  // The stepping's wall time, across restarts: the impacts ended and the one stopped inside.
-  const double wall = clock_.wall_time + (inside ? loop_.wall_time : 0.0);
+  // The stepping's wall time, across restarts: the impacts ended (their rows') and the one stopped inside.
+  double wall = inside ? loop_.wall_time : 0.0;
+  for (const SequenceRow& row : rows_) wall += row.wall_time;
   rec.close();
 
   // summary.json: the sequence as a whole (SequenceTotals), the last impact's kinematics.

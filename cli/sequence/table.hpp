@@ -87,7 +87,6 @@ struct SequenceClock {
   double plastic_work = 0.0;               // J (J/m), dissipated in the impacts ended
   double launch_y = 0.0, surface_y = 0.0;  // m, of the impact in progress (launch.hpp)
   double launch_plastic_work = 0.0;        // J (J/m), the target's sum m w_p at that launch
-  double wall_time = 0.0;                  // s spent stepping the impacts ended, across restarts
 
   template <class Clock, class F>
   static void for_each_field(Clock& c, F&& f) {
@@ -103,7 +102,6 @@ struct SequenceClock {
     f("launch_y", c.launch_y);
     f("surface_y", c.surface_y);
     f("launch_plastic_work", c.launch_plastic_work);
-    f("wall_time", c.wall_time);
   }
 };
 

@@ -102,11 +102,11 @@ std::size_t round_trip_members(std::size_t expected_members) {
 }  // namespace
 
 // Their members and padding: a member added to either changes these and must join its field list.
-static_assert(sizeof(cli::SequenceClock) == 104, "SequenceClock changed: add the new member to its for_each_field");
+static_assert(sizeof(cli::SequenceClock) == 96, "SequenceClock changed: add the new member to its for_each_field");
 static_assert(sizeof(cli::SequenceRow) == 304, "SequenceRow changed: add the new member to its for_each_field");
 
 TEST(StateFields, SequenceClockRoundTripsMemberByMember) {
-  EXPECT_EQ(round_trip_members<cli::SequenceClock>(13), sizeof(cli::SequenceClock));
+  EXPECT_EQ(round_trip_members<cli::SequenceClock>(12), sizeof(cli::SequenceClock));
 }
 
 TEST(StateFields, SequenceRowRoundTripsMemberByMember) {
