@@ -170,6 +170,9 @@ void write_sample(output::Recorder& rec, const coupling::World<D>& world, const 
       rec.append_series(std::string("energy/") + line.name, t.*line.value, J);
   rec.append_series("energy/constitutive_residual", t.constitutive_residual(), J);
   rec.append_series("energy/numerical_dissipation", e.numerical_dissipation(), J);
+  // The coolest particle now (the summary holds the lowest over the run): e < 0 is unphysical.
+  const sph::CoolestParticle cool = sph::coolest_particle(world.target().particles(), world.time());
+  rec.append_series("target/lowest_specific_internal_energy", cool.specific_internal_energy, "J/kg");
   rec.append_series("contact/pairs", static_cast<double>(world.contact().pairs().size()), "1");
   rec.append_series("contact/deepest_penetration", world.contact().deepest_penetration(), "m");
   rec.append_series("time_step", world.last_time_step(), "s");

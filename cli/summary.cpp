@@ -74,6 +74,7 @@ Summary summarise(const scene::Scene& sc, const coupling::World<D>& world,
   s.eroded_mass = erosion.eroded_mass;
   s.eroded_particles = erosion.eroded_particles;
   s.energy = world.energy();
+  if (world.target().particles().size() > 0) s.coolest = world.target().coolest();
   for (const auto& e : world.target().timers().entries()) s.stage_seconds.emplace_back(e.name, e.seconds);
   return s;
 }
@@ -150,6 +151,11 @@ void print_summary(std::ostream& out, const Summary& s) {
   out << ", contact damping " << e.damping_loss << ", constitutive residual " << t.constitutive_residual() << " = "
       << (e.initial_total > 0.0 ? 100.0 * e.numerical_dissipation() / e.initial_total : 0.0)
       << "% of the initial energy\n";
+  // Only where it says something: a particle below zero beyond round-off (1e-6 J/kg, a nanokelvin;
+  // e's round-off is 1e-11 J/kg at 1e5 J/kg) is in a state no physical process reaches.
+  if (s.coolest && s.coolest->specific_internal_energy < -1e-6)
+    out << "  coolest particle: e = " << s.coolest->specific_internal_energy << " J/kg (particle " << s.coolest->id
+        << ", t = " << s.coolest->time * 1e6 << " us), below zero (docs/energy.md 2b)\n";
 }
 
 }  // namespace grit::cli

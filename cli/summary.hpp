@@ -65,6 +65,7 @@ struct Summary {
   sph::TargetExtent extent;
   std::vector<sph::BodyMotion> bodies;
   coupling::EnergyBudget energy;
+  std::optional<sph::CoolestParticle> coolest;  // over the run (sph::Target::coolest); none in older files
   std::vector<std::pair<std::string, double>> stage_seconds;
   std::optional<SequenceTotals> sequence;
 };

@@ -272,6 +272,13 @@ void summary_members(Io& io, S& s) {
     if constexpr (Io::reading)
       if (!ledger) b.target.kinetic = b.target_kinetic, b.target.internal = b.target_internal,
                    b.target.plastic_work = b.plastic_work;
+    // The lowest e any particle reached (sph::CoolestParticle): absent in files from before it.
+    e.optional_object("coolest_particle", s.coolest, [](auto& c, auto& v) {
+      c.member("specific_internal_energy", v.specific_internal_energy);
+      c.derived("unit", "J/kg");
+      c.member("id", v.id);
+      c.member("time_s", v.time);
+    });
     e.derived("numerical_dissipation", b.numerical_dissipation());
     e.derived("numerical_dissipation_fraction",
               b.initial_total > 0.0 ? b.numerical_dissipation() / b.initial_total : 0.0);

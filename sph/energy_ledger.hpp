@@ -13,6 +13,8 @@
 // Units: J (J/m in 2D). Works are accumulated since the start; kinetic, internal and
 // elastic_deviatoric are current values.
 #include <cstddef>
+#include <cstdint>
+#include <limits>
 
 #include "sph/particles.hpp"
 
@@ -70,5 +72,32 @@ struct TargetEnergy {
     return *this;
   }
 };
+
+// The particle with the lowest specific internal energy: e below zero beyond round-off is a state no
+// physical process reaches (nothing cools a metal below its cold curve), the check of docs/energy.md
+// 2b. Lower energy first, then the lower id, so the same state gives the same answer.
+struct CoolestParticle {
+  double specific_internal_energy = std::numeric_limits<double>::infinity();  // J/kg
+  std::uint32_t id = 0;  // Particles::id
+  double time = 0.0;     // s, on the target's clock
+
+  bool cooler_than(const CoolestParticle& o) const {
+    return specific_internal_energy < o.specific_internal_energy ||
+           (specific_internal_energy == o.specific_internal_energy && id < o.id);
+  }
+};
+
+// The coolest particle of p now. A serial scan: one read per particle, no parallel region, called
+// once a step (sph::Target) and at each series sample.
+template <int D>
+CoolestParticle coolest_particle(const Particles<D>& p, double time) {
+  CoolestParticle c;
+  c.time = time;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const CoolestParticle here{p.specific_internal_energy[i], p.id[i], time};
+    if (here.cooler_than(c)) c = here;
+  }
+  return c;
+}
 
 }  // namespace grit::sph

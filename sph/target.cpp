@@ -35,6 +35,7 @@ Target<D>::Target(TargetModel model, Particles<D> particles)
   allocate_effect_fields();
   build_stage_list();
   update_pressure(particles_, model_.material, model_.effects.elasticity);
+  coolest_ = coolest_particle(particles_, time_);
 }
 
 template <int D>
@@ -208,6 +209,7 @@ void Target<D>::advance(double dt) {
     });
   time_ += dt;
   ++steps_;
+  if (const CoolestParticle now = coolest_particle(p, time_); now.cooler_than(coolest_)) coolest_ = now;
 }
 
 template <int D>
@@ -249,6 +251,9 @@ void Target<D>::save_state(bytes::ByteWriter& out) const {
   out.value(steps_);
   out.value(clamp_impulse_);
   out.value(gravity_work_);
+  out.value(coolest_.specific_internal_energy);
+  out.value(coolest_.id);
+  out.value(coolest_.time);
   timers_.write(out);
 }
 
@@ -261,6 +266,9 @@ void Target<D>::restore_state(bytes::ByteReader& in) {
   steps_ = in.value<long>();
   clamp_impulse_ = in.value<Vec<D>>();
   gravity_work_ = in.value<double>();
+  coolest_.specific_internal_energy = in.value<double>();
+  coolest_.id = in.value<std::uint32_t>();
+  coolest_.time = in.value<double>();
   timers_.read(in);
   if (!listed_position_.empty()) build_neighbour_lists(listed_position_);
 }

@@ -81,6 +81,9 @@ class Target {
   const Vec<D>& clamp_impulse() const { return clamp_impulse_; }
   // Work done on the target by gravity so far, J.
   double gravity_work() const { return gravity_work_; }
+  // The coolest particle seen at the start and at the end of every step since (energy_ledger.hpp):
+  // its lowest e, the particle, when.
+  const CoolestParticle& coolest() const { return coolest_; }
 
  private:
   void allocate_effect_fields();
@@ -114,6 +117,7 @@ class Target {
   Vec<D> gravity_ = Vec<D>::Zero();
   Vec<D> clamp_impulse_ = Vec<D>::Zero();
   double gravity_work_ = 0.0;
+  CoolestParticle coolest_;
   double time_ = 0.0;
   long steps_ = 0;
   std::size_t kgc_fallbacks_ = 0;

@@ -22,8 +22,8 @@ namespace grit::output {
 // density_reset_heat (mls_density's ledger line), and the rigid state its collision record; 4: the
 // structs inside are versioned by their member lists' layouts (bytes::layout_of), which refuse a
 // changed list by themselves from now on. An older checkpoint is refused with its version named,
-// not misread.
-inline constexpr std::uint32_t checkpoint_format_version = 4;
+// not misread. 5: the target's coolest particle (sph::Target::coolest).
+inline constexpr std::uint32_t checkpoint_format_version = 5;
 inline constexpr std::size_t checkpoint_header_bytes = 32;
 
 // Writes PATH.tmp, fsyncs it and renames it over PATH. Throws OutputError naming the file; on

@@ -217,12 +217,36 @@ class SequenceRun {
     r.plastic_work = world_->energy().plastic_work - clock_.launch_plastic_work;
     const auto& strain = world_->target().particles().plastic_strain;
     r.max_plastic_strain = strain.empty() ? 0.0 : *std::max_element(strain.begin(), strain.end());
+    const sph::CoolestParticle cool = coolest_on_sequence_clock();
+    r.lowest_specific_internal_energy = cool.specific_internal_energy;
+    r.coolest_particle = cool.id;
+    r.coolest_time = cool.time;
     r.end_code = static_cast<std::int32_t>(end.end_reason);
     r.steps = world_->steps();
     r.simulated_time = world_->time();
     r.end_time = clock_.time + world_->time();
     r.wall_time = wall;
     return r;
+  }
+
+  // The coolest particle of the impact in progress, its time on the sequence's clock.
+  sph::CoolestParticle coolest_on_sequence_clock() const {
+    sph::CoolestParticle c = world_->target().coolest();
+    c.time += clock_.time;
+    return c;
+  }
+
+  // The coolest particle over the impacts ended and, when it stopped inside one, that one.
+  sph::CoolestParticle coolest_of_sequence(bool inside) const {
+    sph::CoolestParticle c;
+    for (const SequenceRow& r : rows_) {
+      const sph::CoolestParticle row{r.lowest_specific_internal_energy, static_cast<std::uint32_t>(r.coolest_particle),
+                                     r.coolest_time};
+      if (row.cooler_than(c)) c = row;
+    }
+    if (inside)
+      if (const sph::CoolestParticle now = coolest_on_sequence_clock(); now.cooler_than(c)) c = now;
+    return c;
   }
 
   // The impact in progress's world measured as grit run measures its own: the scene with the
@@ -366,6 +390,7 @@ RunResult SequenceRun<D>::run() {
   s.eroded_particles = t.eroded_particles;
   s.stage_seconds.assign(stage_seconds_.begin(), stage_seconds_.end());
   s.sequence = t;
+  if (!rows_.empty() || inside) s.coolest = coolest_of_sequence(inside);
   write_summary(o_.out / "summary.json", s);
   if (!quiet_) print_summary(std::cout, s);
   const EndPlace place{"impact " + std::to_string(clock_.impact + 1) + " of " + std::to_string(impacts) + " of the sequence",

@@ -78,6 +78,11 @@ std::vector<TableColumn> sequence_columns(const std::vector<SequenceRow>& rows, 
   real("plastic_work", energy, "plastic work dissipated in this impact", [](const SequenceRow& r) { return r.plastic_work; });
   real("max_plastic_strain", "1", "largest equivalent plastic strain in the target after this impact",
        [](const SequenceRow& r) { return r.max_plastic_strain; });
+  real("lowest_specific_internal_energy", "J/kg",
+       "lowest specific internal energy of any particle in this impact (below zero: unphysical, docs/energy.md 2b)",
+       [](const SequenceRow& r) { return r.lowest_specific_internal_energy; });
+  integer("coolest_particle", "id of the particle that had it", [](const SequenceRow& r) { return r.coolest_particle; });
+  real("coolest_time", "s", "when, on the sequence's clock", [](const SequenceRow& r) { return r.coolest_time; });
   std::vector<std::string> reasons;
   for (const SequenceRow& r : rows) reasons.emplace_back(name_of(end_reason_of_code(r.end_code)));
   columns.push_back({"end_reason", "", "why the impact ended: end.time, end.after_contact, end.max_time or error", reasons});

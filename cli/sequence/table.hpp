@@ -32,6 +32,11 @@ struct SequenceRow {
   std::int64_t target_particles = 0;
   double plastic_work = 0.0;  // J (J/m in 2D), dissipated in this impact
   double max_plastic_strain = 0.0;
+  // The coolest particle of this impact (sph::Target::coolest): its e (J/kg), id and the time on the
+  // sequence's clock.
+  double lowest_specific_internal_energy = 0.0;
+  std::int64_t coolest_particle = 0;
+  double coolest_time = 0.0;
   std::int32_t end_code = 0;  // the EndReason's index (cli/end_reason.hpp)
   std::int64_t steps = 0;
   double simulated_time = 0.0;  // s, of this impact
@@ -66,6 +71,9 @@ struct SequenceRow {
     f("target_particles", r.target_particles);
     f("plastic_work", r.plastic_work);
     f("max_plastic_strain", r.max_plastic_strain);
+    f("lowest_specific_internal_energy", r.lowest_specific_internal_energy);
+    f("coolest_particle", r.coolest_particle);
+    f("coolest_time", r.coolest_time);
     f("end_code", r.end_code);
     f("steps", r.steps);
     f("simulated_time", r.simulated_time);

@@ -129,6 +129,9 @@ std::vector<TableColumn> sweep_columns(const Plan& plan, const std::vector<Sweep
     for (const ImpactorSummary& m : s.impactors) mass += m.mass;
     return mass > 0 ? s.eroded_mass / mass : nan;
   });
+  real("lowest_specific_internal_energy", "J/kg",
+       "lowest specific internal energy any particle had in the run (below zero: unphysical, docs/energy.md 2b)",
+       [](const Summary& s) { return s.coolest ? s.coolest->specific_internal_energy : nan; });
   columns.push_back({"end_reason", "", "why the run ended: end.time, end.after_contact, end.max_time or error", end_reasons});
   columns.push_back({"steps", "1", "time steps taken", steps});
   real("simulated_time", "s", "simulated time at the end", [](const Summary& s) { return s.simulated_time; });

@@ -103,7 +103,7 @@ std::size_t round_trip_members(std::size_t expected_members) {
 
 // Their members and padding: a member added to either changes these and must join its field list.
 static_assert(sizeof(cli::SequenceClock) == 96, "SequenceClock changed: add the new member to its for_each_field");
-static_assert(sizeof(cli::SequenceRow) == 304, "SequenceRow changed: add the new member to its for_each_field");
+static_assert(sizeof(cli::SequenceRow) == 328, "SequenceRow changed: add the new member to its for_each_field");
 
 TEST(StateFields, SequenceClockRoundTripsMemberByMember) {
   EXPECT_EQ(round_trip_members<cli::SequenceClock>(12), sizeof(cli::SequenceClock));
@@ -111,7 +111,7 @@ TEST(StateFields, SequenceClockRoundTripsMemberByMember) {
 
 TEST(StateFields, SequenceRowRoundTripsMemberByMember) {
   // 4 bytes of padding after end_code (int32) are not stored.
-  EXPECT_EQ(round_trip_members<cli::SequenceRow>(31), sizeof(cli::SequenceRow) - 4);
+  EXPECT_EQ(round_trip_members<cli::SequenceRow>(34), sizeof(cli::SequenceRow) - 4);
 }
 
 // The layout versions a member list: bytes written with one list are refused by a reader with

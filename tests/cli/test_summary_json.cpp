@@ -1,6 +1,6 @@
 // summary.json is written and read through one member list (cli/summary_json.cpp): a summary with
 // every member set to its own value survives write -> read -> write byte for byte, in 2D and in 3D,
-// with and without the optional parts (failure, crater, target extent, bodies, sequence). A member
+// with and without the optional parts (failure, crater, target extent, bodies, sequence, coolest particle). A member
 // the reader skipped would come back at its default and change the second file.
 #include <gtest/gtest.h>
 
@@ -65,6 +65,7 @@ cli::Summary filled(int dimension, bool hit, bool moves, bool sequence) {
   s.energy.initial_total = next();
   for (const auto& l : coupling::EnergyBudget::lines) s.energy.*l.value = next();
   for (const auto& l : sph::TargetEnergy::lines) s.energy.target.*l.value = next();
+  if (sequence) s.coolest = sph::CoolestParticle{-next(), 4321, next()};  // present in some cases only
   s.stage_seconds = {{"momentum", next()}, {"neighbour_search", next()}};
   if (sequence) s.sequence = cli::SequenceTotals{5, 3, next(), next(), 900, 880, next(), 20, next()};
   return s;
@@ -92,6 +93,12 @@ TEST(SummaryJson, EveryMemberSurvivesWriteReadWriteByteForByte) {
     EXPECT_EQ(r.target_moves, c.moves);
     EXPECT_EQ(r.bodies.size(), s.bodies.size());
     EXPECT_EQ(r.sequence.has_value(), c.sequence);
+    ASSERT_EQ(r.coolest.has_value(), c.sequence);  // absent in files from before it: absent after reading
+    if (r.coolest) {
+      EXPECT_EQ(r.coolest->specific_internal_energy, s.coolest->specific_internal_energy);
+      EXPECT_EQ(r.coolest->id, 4321u);
+      EXPECT_EQ(r.coolest->time, s.coolest->time);
+    }
     EXPECT_TRUE(std::isinf(r.impactors[1].mass));
     EXPECT_EQ(r.extent.axis, s.extent.axis);
     EXPECT_EQ(r.extent.upper_end, s.extent.upper_end);

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -113,6 +114,17 @@ TEST(Sequence, MassIsConservedAndErosionOnlyAccumulates) {
   const auto steps = column(out, "steps"), end_time = column(out, "end_time");
   EXPECT_EQ(static_cast<double>(r.summary.steps), steps[0] + steps[1] + steps[2]);
   EXPECT_EQ(r.summary.simulated_time, end_time.back());
+  // The coolest particle: the summary's is the lowest of the impacts' rows, at that row's particle and
+  // time; the time series, sampled every 10 steps, never goes below it (the target checks every step).
+  const auto lowest = column(out, "lowest_specific_internal_energy"), coolest_id = column(out, "coolest_particle"),
+             coolest_time = column(out, "coolest_time");
+  ASSERT_TRUE(r.summary.coolest.has_value());
+  const std::size_t k_min = static_cast<std::size_t>(std::min_element(lowest.begin(), lowest.end()) - lowest.begin());
+  EXPECT_EQ(r.summary.coolest->specific_internal_energy, lowest[k_min]);
+  EXPECT_EQ(static_cast<double>(r.summary.coolest->id), coolest_id[k_min]);
+  EXPECT_EQ(r.summary.coolest->time, coolest_time[k_min]);
+  EXPECT_LE(coolest_time[k_min], end_time[k_min]);
+  EXPECT_GE(coolest_time[k_min], k_min == 0 ? 0.0 : end_time[k_min - 1]);
 
   // result.h5: one history; the frames lose the removed particles, the time series name the impact.
   const H5Reader h5(out / "result.h5");
@@ -131,6 +143,8 @@ TEST(Sequence, MassIsConservedAndErosionOnlyAccumulates) {
   EXPECT_EQ(impact.front(), 1.0);
   EXPECT_EQ(impact.back(), 3.0);
   EXPECT_EQ(h5.int_attribute("/", "sequence_impacts"), 3);
+  const auto sampled = h5.doubles("/time_series/target/lowest_specific_internal_energy");
+  EXPECT_GE(*std::min_element(sampled.begin(), sampled.end()), r.summary.coolest->specific_internal_energy);
   // sequence.h5: the surface before and after each impact, on the undeformed target's bins.
   const H5Reader table(out / "sequence.h5");
   const auto dims = table.dims("/profiles/surface");

@@ -2,7 +2,10 @@
 // line, and each line holds what physics puts there on cases where it is known.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+
+#include "bytes/byte_stream.hpp"
 
 #include "models.hpp"
 #include "sph/constitutive/materials.hpp"
@@ -39,7 +42,7 @@ Effects everything() {
 
 // Booking: internal = volumetric + deviatoric + viscous + artificial stress, each step's share added
 // with the same dt as e itself, so the sums differ by the rounding of their additions only. Returns
-// the lowest specific internal energy over the particles divided by the mean, e0 / mass.
+// the lowest specific internal energy any particle had over the run divided by the mean, e0 / mass.
 template <int D>
 double expect_every_increment_booked(int cells, int steps, KgcSurface surface = KgcSurface::full,
                                    MlsResetHeat reset_heat = MlsResetHeat::own) {
@@ -57,9 +60,9 @@ double expect_every_increment_booked(int cells, int steps, KgcSurface surface = 
   EXPECT_NE(e.artificial_stress_work, 0.0);
   EXPECT_NE(e.density_reset_heat, 0.0);
   EXPECT_LT(std::abs(e.kinetic + e.internal - e0), 1e-10 * e0);
-  double lowest = 0.0;
-  for (std::size_t i = 0; i < t.particles().size(); ++i) lowest = std::min(lowest, t.particles().specific_internal_energy[i]);
-  std::printf("lowest e %.3e J/kg (mean %.3e)\n", lowest, e0 / t.mass());
+  // The lowest over the whole run (Target::coolest), not only the last state.
+  const double lowest = std::min(t.coolest().specific_internal_energy, 0.0);
+  std::printf("lowest e over the run %.3e J/kg (mean at the end %.3e)\n", lowest, e0 / t.mass());
   return lowest / (e0 / t.mass());
 }
 
@@ -76,16 +79,80 @@ TEST(EnergyLedger, EveryIncrementIsBookedWithTangentialKgc3D) {
   expect_every_increment_booked<3>(9, 120, KgcSurface::tangential);
 }
 // The released reset heat changes e at each reset (sph/material_update.hpp): still every increment
-// booked, and no particle's e below zero beyond round-off, where the resets' own heat leaves some
-// there (the premise: without resets no e goes below zero, EnergyLedger.PlasticWorkIsPaidFor...).
+// booked.
 TEST(EnergyLedger, EveryIncrementIsBookedWithReleasedResetHeat2D) {
-  const double own = expect_every_increment_booked<2>(24, 300);
-  const double released = expect_every_increment_booked<2>(24, 300, KgcSurface::full, MlsResetHeat::released);
-  EXPECT_LT(own, -1e-4);
-  EXPECT_GT(released, -1e-12);
+  expect_every_increment_booked<2>(24, 300, KgcSurface::full, MlsResetHeat::released);
 }
 TEST(EnergyLedger, EveryIncrementIsBookedWithReleasedResetHeat3D) {
   expect_every_increment_booked<3>(9, 120, KgcSurface::full, MlsResetHeat::released);
+}
+
+// Which terms cool a particle below zero in the shaken block with every effect on, over the whole
+// run (Target::coolest): the artificial stress, whose pair work the energy equation books into e (a
+// repulsion that pushes particles apart pays their kinetic energy out of e), with either reset rule;
+// without it neither rule cools any particle, in 2D or 3D (docs/energy.md 2b). A change that lets
+// another term take e below zero fails the second half.
+TEST(EnergyLedger, OnlyTheArtificialStressCoolsTheShakenBlockBelowZero) {
+  for (const MlsResetHeat rule : {MlsResetHeat::own, MlsResetHeat::released}) {
+    TargetModel model = aluminium(everything());
+    model.numerics.mls_reset_heat = rule;
+    Target<2> with(model, shaken<2>(24, 60.0));
+    for (int s = 0; s < 300; ++s) with.step();
+    model.effects.artificial_stress = false;
+    Target<2> without(model, shaken<2>(24, 60.0));
+    for (int s = 0; s < 300; ++s) without.step();
+    Target<3> without3(model, shaken<3>(9, 60.0));
+    for (int s = 0; s < 120; ++s) without3.step();
+    const double mean = with.energy().internal / with.mass();
+    std::printf("rule %d: coolest e with the artificial stress %.3e J/kg, without %.3e (2D) %.3e (3D); mean %.3e\n",
+                static_cast<int>(rule), with.coolest().specific_internal_energy,
+                without.coolest().specific_internal_energy, without3.coolest().specific_internal_energy, mean);
+    EXPECT_LT(with.coolest().specific_internal_energy, -1e-4 * mean);
+    EXPECT_GE(without.coolest().specific_internal_energy, -1e-12 * mean);
+    EXPECT_GE(without3.coolest().specific_internal_energy, -1e-12 * mean);
+  }
+}
+
+// The coolest particle (energy_ledger.hpp): the lowest e, then the lowest id among equals.
+TEST(CoolestParticle, IsTheLowestEnergyThenTheLowestId) {
+  Particles<2> p = shaken<2>(4, 1.0);
+  std::fill(p.specific_internal_energy.begin(), p.specific_internal_energy.end(), 1.0);
+  p.specific_internal_energy[3] = 7.0;
+  p.specific_internal_energy[9] = -2.0;
+  p.specific_internal_energy[5] = -2.0;
+  ASSERT_LT(p.id[5], p.id[9]);
+  const CoolestParticle c = coolest_particle(p, 1.5e-6);
+  EXPECT_EQ(c.specific_internal_energy, -2.0);
+  EXPECT_EQ(c.id, p.id[5]);
+  EXPECT_EQ(c.time, 1.5e-6);
+}
+
+// The target keeps the lowest over the start and every step's end, with its particle and time, and
+// a checkpoint carries it. The premise: the shaken block with the resets' own heat cools a particle
+// below zero during the run (EveryIncrementIsBookedWithReleasedResetHeat2D).
+TEST(CoolestParticle, TargetKeepsTheLowestOverTheRunAndCheckpointsIt) {
+  const TargetModel model = aluminium(everything());
+  Target<2> t(model, shaken<2>(24, 60.0));
+  CoolestParticle seen = coolest_particle(t.particles(), t.time());
+  for (int s = 0; s < 300; ++s) {
+    t.step();
+    if (const CoolestParticle now = coolest_particle(t.particles(), t.time()); now.cooler_than(seen)) seen = now;
+  }
+  std::printf("coolest e %.3e J/kg, particle %u at %.3e s\n", seen.specific_internal_energy, seen.id, seen.time);
+  ASSERT_LT(seen.specific_internal_energy, -1e-6);
+  ASSERT_GT(seen.time, 0.0);
+  auto expect_seen = [&](const CoolestParticle& c) {
+    EXPECT_EQ(c.specific_internal_energy, seen.specific_internal_energy);
+    EXPECT_EQ(c.id, seen.id);
+    EXPECT_EQ(c.time, seen.time);
+  };
+  expect_seen(t.coolest());
+  grit::bytes::ByteWriter out;
+  t.save_state(out);
+  Target<2> resumed(model, shaken<2>(24, 60.0));
+  grit::bytes::ByteReader in(out.bytes());
+  resumed.restore_state(in);
+  expect_seen(resumed.coolest());
 }
 
 // An elastic block (no plasticity, no viscosity): no plastic work and no dissipation is booked, and
@@ -227,9 +294,7 @@ TEST(EnergyLedger, PlasticWorkIsPaidForParticleByParticleWithKgc) {
   const TargetEnergy e = t.energy();
   ASSERT_GT(e.plastic_work, 0.01 * e0);
   EXPECT_LT(e.plastic_work + e.elastic_deviatoric, e.deviatoric_work * (1.0 + 1e-2));
-  const auto& p = t.particles();
-  double lowest = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) lowest = std::min(lowest, p.specific_internal_energy[i]);
+  const double lowest = std::min(t.coolest().specific_internal_energy, 0.0);  // over the run
   std::printf("plastic %.4e, stored %.4e, deviatoric work %.4e J/m; lowest e %.3e J/kg of mean %.3e\n",
               e.plastic_work, e.elastic_deviatoric, e.deviatoric_work, lowest, e0 / t.mass());
   EXPECT_GT(lowest, -1e-3 * e0 / t.mass());
