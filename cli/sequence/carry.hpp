@@ -5,13 +5,15 @@
 #include <cstddef>
 #include <vector>
 
+#include "sph/constitutive/materials.hpp"
 #include "sph/particles.hpp"
 
 namespace grit::cli {
 
 struct CarryOptions {
-  bool cool = true;                  // e back to its initial 0, T back to the initial temperature
+  bool cool = true;                  // e down to the elastic energy the carried state holds, T to the initial
   double initial_temperature = 0.0;  // K, with thermal softening
+  const sph::Material* material = nullptr;  // the target's (its EOS and shear modulus): needed to cool
 };
 
 struct Carried {

@@ -317,7 +317,9 @@ RunResult SequenceRun<D>::run() {
       last_ = m.summary;
       SequenceRow row = measure(last_, m.erosion, end, wall);
       sph::Particles<D> carried = world_->target().particles();
-      const Carried c = carry_over<D>(carried, m.erosion.attached, {seq_.cool_between_impacts, sc_.target.initial_temperature});
+      const Carried c = carry_over<D>(carried, m.erosion.attached,
+                                        {seq_.cool_between_impacts, sc_.target.initial_temperature,
+                                         &world_->target().model().material});
       clock_.eroded_mass += c.removed_mass;
       clock_.eroded_particles += static_cast<std::int64_t>(c.removed);
       clock_.plastic_work += row.plastic_work;

@@ -35,6 +35,8 @@ struct LinearEos {
   [[nodiscard]] constexpr double zero_pressure_density(double /*specific_internal_energy*/) const noexcept {
     return reference_density;
   }
+  // e on the isentrope through (rho0, e = 0) at density rho [J/kg]: with no e-dependence, e_c(rho).
+  [[nodiscard]] double isentrope_energy(double density) const noexcept { return compression_energy(density); }
 
   void validate() const;
 };
@@ -103,6 +105,27 @@ struct MieGruneisenEos {
     const double c = gruneisen_gamma * reference_density * specific_internal_energy;
     const double eta = 2.0 * c / (-b - std::sqrt(b * b - 4.0 * a * c));
     return reference_density * (1.0 + std::max(eta, -1.0));
+  }
+
+  // e on the isentrope through (rho0, e = 0) at density rho [J/kg]: the energy a state at rho holds
+  // with no heat, the elastic compression (or dilation) energy, >= 0 on either side of rho0 (p has
+  // the sign of rho - rho0 there). de/drho = p(rho, e) / rho^2, an ODE through the thermal term
+  // Gamma rho e, integrated from rho0 by `steps` steps of RK4: fourth order, within 1e-7 of the
+  // converged value at |eta| = 0.3 with the default 32 (MieGruneisenEos.IsentropeEnergy).
+  static constexpr int isentrope_steps = 32;
+  [[nodiscard]] double isentrope_energy(double density, int steps = isentrope_steps) const noexcept {
+    const double step = (density - reference_density) / steps;
+    auto slope = [&](double rho, double e) { return pressure(rho, e) / (rho * rho); };
+    double rho = reference_density, e = 0.0;
+    for (int k = 0; k < steps; ++k) {
+      const double k1 = slope(rho, e);
+      const double k2 = slope(rho + 0.5 * step, e + 0.5 * step * k1);
+      const double k3 = slope(rho + 0.5 * step, e + 0.5 * step * k2);
+      const double k4 = slope(rho + step, e + step * k3);
+      e += step / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+      rho += step;
+    }
+    return e;
   }
 
   void validate() const;

@@ -14,6 +14,7 @@
 #include "cli/scene/uniform_draw.hpp"
 #include "cli/sequence/carry.hpp"
 #include "cli/sequence/launch.hpp"
+#include "sph/constitutive/materials.hpp"
 #include "sph/lattice.hpp"
 #include "tests/support/files.hpp"
 
@@ -335,6 +336,7 @@ TEST(SequenceCarry, RemovesTheDetachedCoolsAndPutsTheTargetAtRest) {
   p.temperature.assign(n, 293.0);
   p.damage.assign(n, 0.0);
   p.deviatoric_stress.assign(n, sph::Mat<2>::Zero());
+  p.stress_zz.assign(n, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
     const double f = static_cast<double>(i);
     p.velocity[i] = sph::Vec<2>(1.0 + f, -2.0);
@@ -346,10 +348,14 @@ TEST(SequenceCarry, RemovesTheDetachedCoolsAndPutsTheTargetAtRest) {
     p.temperature[i] = 300.0 + f;
     p.damage[i] = i == 5 ? 1.0 : 0.05 * f;
     p.deviatoric_stress[i] = sph::Mat<2>::Constant(1e6 * f);
+    p.stress_zz[i] = -2e5 * f;
   }
   std::vector<bool> attached(n, true);
   attached[2] = attached[5] = false;
-  const Carried c = carry_over<2>(p, attached, {true, 293.0});
+  const sph::Material al = sph::al6061_t6();
+  sph::Particles<2> uncooled = p;
+  EXPECT_THROW(carry_over<2>(uncooled, attached, {true, 293.0}), std::invalid_argument) << "cooling needs the material";
+  const Carried c = carry_over<2>(p, attached, {true, 293.0, &al});
   EXPECT_EQ(c.removed, 2u);
   EXPECT_EQ(c.removed_mass, 2 * m);
   ASSERT_EQ(p.size(), 6u);
@@ -363,8 +369,15 @@ TEST(SequenceCarry, RemovesTheDetachedCoolsAndPutsTheTargetAtRest) {
     EXPECT_EQ(p.damage[k], 0.05 * i);
     EXPECT_EQ(p.plastic_work[k], 140.0 * i);
     EXPECT_EQ(p.deviatoric_stress[k], sph::Mat<2>::Constant(1e6 * i));
-    // Cooled and at rest.
-    EXPECT_EQ(p.specific_internal_energy[k], 0.0);
+    // Cooled and at rest: the heat gone, the elastic energy of the carried density and stress kept
+    // (the isentrope's at rho, 0 at rho0, and s:s / (4 G rho) with s_zz).
+    const double rho = 2700.0 + i, ss = 4.0 * (1e6 * i) * (1e6 * i) + (2e5 * i) * (2e5 * i);
+    const double stored = std::get<sph::MieGruneisenEos>(al.eos).isentrope_energy(rho) +
+                          ss / (4.0 * al.elastic.shear_modulus() * rho);
+    EXPECT_NEAR(p.specific_internal_energy[k], stored, 1e-12 * stored);
+    if (i > 0) {
+      EXPECT_GT(p.specific_internal_energy[k], 0.0);
+    }
     EXPECT_EQ(p.temperature[k], 293.0);
     EXPECT_EQ(p.velocity[k], sph::Vec<2>::Zero());
     EXPECT_EQ(p.acceleration[k], sph::Vec<2>::Zero());

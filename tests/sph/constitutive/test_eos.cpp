@@ -94,6 +94,41 @@ TEST(MieGruneisenEos, SoundSpeedMatchesFiniteDifferenceOfPressure) {
   }
 }
 
+// The isentrope through (rho0, e = 0): zero at rho0; its slope is p / rho^2 at its own e (a central
+// difference of a converged integration, independent of the step count); the small-strain limit
+// C0^2 eta^2 / 2 (the elastic energy K eta^2 / (2 rho0)); positive on both sides. RK4 is fourth
+// order: halving the step divides the error by 16 (12-20 accepted) wherever it is above round-off,
+// and the default step count is within 1e-7 of the converged value up to |eta| = 0.3 (3e-8 measured).
+TEST(MieGruneisenEos, IsentropeEnergy) {
+  const double rho0 = kAluminium.reference_density;
+  const int n = MieGruneisenEos::isentrope_steps;
+  EXPECT_EQ(kAluminium.isentrope_energy(rho0), 0.0);
+  for (const double eta : {0.3, 0.1, 0.01, -0.01, -0.1, -0.3}) {
+    const double rho = rho0 * (1.0 + eta);
+    const double e = kAluminium.isentrope_energy(rho);
+    EXPECT_GT(e, 0.0) << eta;
+    const double converged = kAluminium.isentrope_energy(rho, 64 * n);
+    const double h = 1e-4 * rho0;
+    const double slope = (kAluminium.isentrope_energy(rho + h, 64 * n) - kAluminium.isentrope_energy(rho - h, 64 * n)) / (2 * h);
+    const double expected = kAluminium.pressure(rho, converged) / (rho * rho);
+    EXPECT_NEAR(slope, expected, 1e-6 * std::abs(expected)) << eta;
+    EXPECT_NEAR(e, converged, 1e-7 * converged) << eta;
+    const double coarse = std::abs(kAluminium.isentrope_energy(rho, n / 2) - converged);
+    const double fine = std::abs(e - converged);
+    if (fine > 1e-13 * converged) {
+      EXPECT_GT(coarse / fine, 12.0) << eta;
+      EXPECT_LT(coarse / fine, 20.0) << eta;
+    }
+  }
+  const double c0 = kAluminium.bulk_sound_speed;
+  EXPECT_NEAR(kAluminium.isentrope_energy(rho0 * 1.001), 0.5 * c0 * c0 * 1e-6, 0.01 * 0.5 * c0 * c0 * 1e-6);
+}
+
+TEST(LinearEos, IsentropeEnergyIsTheCompressionEnergy) {
+  const LinearEos eos{.reference_density = 2700.0, .bulk_modulus = 70e9};
+  for (const double rho : {2600.0, 2700.0, 2800.0}) EXPECT_EQ(eos.isentrope_energy(rho), eos.compression_energy(rho));
+}
+
 // In deep expansion the isentropic formula is negative (eta = -0.5: c^2/C0^2 = 1.985 - 2.94 < 0 by hand);
 // the floor 1e-4 C0^2 = 2745.76 m^2/s^2 holds instead.
 TEST(MieGruneisenEos, SoundSpeedIsFlooredInDeepExpansion) {
