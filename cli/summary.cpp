@@ -146,6 +146,7 @@ void print_summary(std::ostream& out, const Summary& s) {
   if (t.fracture_energy != 0.0) out << ", fracture " << t.fracture_energy;
   out << "; numerical: viscosity " << t.viscous_heat;
   if (t.artificial_stress_work != 0.0) out << ", artificial stress " << t.artificial_stress_work;
+  if (t.artificial_stress_apart != 0.0) out << ", artificial stress (apart from e) " << t.artificial_stress_apart;
   if (t.xsph_work != 0.0) out << ", xsph " << -t.xsph_work;
   if (t.density_reset_heat != 0.0) out << ", density resets " << t.density_reset_heat;
   out << ", contact damping " << e.damping_loss << ", constitutive residual " << t.constitutive_residual() << " = "

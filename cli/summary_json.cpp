@@ -264,7 +264,10 @@ void summary_members(Io& io, S& s) {
     bool ledger = true;  // the target's ledger: absent in files from before it
     e.group(ledger, "target", [&] {
       e.object("target", [&](auto& t) {
-        for (const auto& line : sph::TargetEnergy::lines) t.member(line.name, b.target.*line.value);
+        for (const auto& line : sph::TargetEnergy::lines) {
+          if (line.required) t.member(line.name, b.target.*line.value);
+          else t.member_if_present(line.name, b.target.*line.value);  // later lines: absent in older files
+        }
         t.derived("constitutive_residual", b.target.constitutive_residual());
         t.derived("booking_error", b.target.booking_error());
       });

@@ -166,7 +166,9 @@ std::optional<StabilityViolation> StabilityMonitor<D>::check(const World<D>& wor
     if (scale > 0.0) {
       // What the rigid collisions dissipated counts as spent: otherwise it could hide energy created
       // elsewhere (and energy they created shows as a negative loss, and grows this).
-      const double created = e.mechanical() + e.contact_spring + e.collision_loss - e.initial_total - e.gravity_work;
+      // The artificial stress booked apart counts as in e would (its line holds what e would have taken).
+      const double created = e.mechanical() + e.target.artificial_stress_apart + e.contact_spring + e.collision_loss -
+                             e.initial_total - e.gravity_work;
       const double growth = created / scale;
       extremes_.max_energy_growth = std::max(extremes_.max_energy_growth, growth);
       if (growth > limits_.max_energy_growth) {

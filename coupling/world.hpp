@@ -122,14 +122,18 @@ struct EnergyBudget {
 
   double mechanical() const { return impactor_translational + impactor_rotational + target_kinetic + target_internal; }
   // Zero up to the rigid integrators' rotational error: everything else is exact bookkeeping.
-  double balance_error() const { return mechanical() - initial_total - contact_work - gravity_work + collision_loss; }
+  // The artificial stress booked apart (not in e) changed the kinetic energy by -artificial_stress_apart.
+  double balance_error() const {
+    return mechanical() + target.artificial_stress_apart - initial_total - contact_work - gravity_work + collision_loss;
+  }
   // Zero up to the time-integration error of the penalty springs.
   double contact_error() const { return contact_work + contact_spring + damping_loss + friction_loss; }
   // Every numerical term that took energy from the physics: artificial viscosity and stress, the
   // contact's damping, the XSPH motion correction, the density resets' heat, and the constitutive update's residual (deviatoric
   // work that is neither stored, dissipated plastically nor released at failure).
   double numerical_dissipation() const {
-    return target.viscous_heat + target.artificial_stress_work - target.xsph_work + target.density_reset_heat +
+    return target.viscous_heat + target.artificial_stress_work + target.artificial_stress_apart - target.xsph_work +
+           target.density_reset_heat +
            damping_loss + target.constitutive_residual();
   }
 };

@@ -207,7 +207,14 @@ def nonfinite_in_summary(path):
     """Names of the summary numbers that should be finite in a run that exited 0 but are not."""
     with open(path) as f:
         s = json.load(f)
-    bad = [f"energy.{k}" for k, v in s.get("energy", {}).items() if k not in ("unit", "target") and not finite(v)]
+    bad = []
+    for k, v in s.get("energy", {}).items():
+        if k in ("unit", "target"):
+            continue
+        if isinstance(v, dict):  # coolest_particle: its numbers, not its unit
+            bad += [f"energy.{k}.{kk}" for kk, vv in v.items() if not isinstance(vv, str) and not finite(vv)]
+        elif not finite(v):
+            bad.append(f"energy.{k}")
     for k, imp in enumerate(s.get("impactors", [])):
         if imp.get("fixed"):
             continue

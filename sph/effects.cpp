@@ -57,6 +57,13 @@ KgcSurface parse_kgc_surface(const std::string& name) {
   throw std::invalid_argument("numerics.kgc_surface: '" + name + "' is not one of \"full\", \"tangential\"");
 }
 
+ArtificialStressWork parse_artificial_stress_work(const std::string& name) {
+  if (name == "internal_energy") return ArtificialStressWork::internal_energy;
+  if (name == "apart") return ArtificialStressWork::apart;
+  throw std::invalid_argument("numerics.artificial_stress_work: '" + name +
+                              "' is not one of \"internal_energy\", \"apart\"");
+}
+
 MlsResetHeat parse_mls_reset_heat(const std::string& name) {
   if (name == "own") return MlsResetHeat::own;
   if (name == "released") return MlsResetHeat::released;

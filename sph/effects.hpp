@@ -110,6 +110,15 @@ KgcSurface parse_kgc_surface(const std::string& name);  // std::invalid_argument
 enum class MlsResetHeat { own, released };
 MlsResetHeat parse_mls_reset_heat(const std::string& name);  // std::invalid_argument naming the accepted
 
+// Where the artificial stress's pair work goes (sph/pair_terms.cpp). internal_energy: half of each
+// pair's into each particle's e, so kinetic plus internal energy is conserved; where the repulsion
+// pushes particles apart it pays their kinetic energy out of e, whatever e holds, and takes some
+// below zero (docs/energy.md section 2b). apart: booked on its own ledger line and not into e, as
+// the XSPH work is: e holds only what the stresses, the viscosity and the resets put there, and the
+// energy the repulsion creates or takes is a numerical term of the balance.
+enum class ArtificialStressWork { internal_energy, apart };
+ArtificialStressWork parse_artificial_stress_work(const std::string& name);  // std::invalid_argument naming the accepted
+
 struct Numerics {
   KernelType kernel = KernelType::cubic_spline;  // the paper's family
   double particle_spacing = 0.0;                 // dx, m (sets h and the artificial-stress reference)
@@ -131,6 +140,7 @@ struct Numerics {
   double xsph_epsilon = 0.5;
   double artificial_stress_epsilon = 0.3;
   double artificial_stress_exponent = 4.0;
+  ArtificialStressWork artificial_stress_work = ArtificialStressWork::internal_energy;
   int mls_interval = 20;  // steps between MLS re-initialisations
   MlsResetHeat mls_reset_heat = MlsResetHeat::own;
   // Verlet skin: neighbour lists are built out to 2h + skin and rebuilt only once a particle has

@@ -4,7 +4,9 @@
 // The energy equation (sph/pair_terms.hpp) books every increment of e into one of four works, and a
 // density reset (the MLS re-initialisation) moves EOS energy into heat of its own line, so
 //   internal = volumetric_work + deviatoric_work + viscous_heat + artificial_stress_work + density_reset_heat
-// holds to round-off (booking_error). The deviatoric work is then split by state: what is stored
+// holds to round-off (booking_error). With numerics.artificial_stress_work = "apart" the artificial
+// stress's work is not booked into e but on its own line, artificial_stress_apart (the XSPH work's
+// way), and artificial_stress_work stays 0. The deviatoric work is then split by state: what is stored
 // elastically now, what plastic flow dissipated, and what failure released; the remainder
 // (constitutive_residual) is the time-integration error of the constitutive update, which a
 // consistent scheme keeps at O(dt^2) and which is negative where plastic work or stored energy
@@ -39,7 +41,8 @@ struct TargetEnergy {
   double plastic_work = 0.0;            // sum m int sigma_y depsp / rho
   double fracture_energy = 0.0;         // work of fracture: softening work past initiation, and the deviator released at failure
   double viscous_heat = 0.0;            // artificial viscosity: numerical dissipation
-  double artificial_stress_work = 0.0;  // artificial stress: numerical
+  double artificial_stress_work = 0.0;  // artificial stress, booked into e: numerical
+  double artificial_stress_apart = 0.0; // artificial stress, booked apart (not in e): numerical
   double xsph_work = 0.0;               // forces' work on the XSPH motion correction: not in e, numerical
   double density_reset_heat = 0.0;      // EOS energy the MLS density resets turned into heat: numerical
 
@@ -52,19 +55,21 @@ struct TargetEnergy {
   struct Line {
     const char* name;
     double TargetEnergy::*value;
+    bool required;  // a summary.json must hold it (artificial_stress_apart came later)
   };
   static constexpr Line lines[] = {
-      {"kinetic", &TargetEnergy::kinetic},
-      {"internal", &TargetEnergy::internal},
-      {"volumetric_work", &TargetEnergy::volumetric_work},
-      {"deviatoric_work", &TargetEnergy::deviatoric_work},
-      {"elastic_deviatoric", &TargetEnergy::elastic_deviatoric},
-      {"plastic_work", &TargetEnergy::plastic_work},
-      {"fracture_energy", &TargetEnergy::fracture_energy},
-      {"viscous_heat", &TargetEnergy::viscous_heat},
-      {"artificial_stress_work", &TargetEnergy::artificial_stress_work},
-      {"xsph_work", &TargetEnergy::xsph_work},
-      {"density_reset_heat", &TargetEnergy::density_reset_heat},
+      {"kinetic", &TargetEnergy::kinetic, true},
+      {"internal", &TargetEnergy::internal, true},
+      {"volumetric_work", &TargetEnergy::volumetric_work, true},
+      {"deviatoric_work", &TargetEnergy::deviatoric_work, true},
+      {"elastic_deviatoric", &TargetEnergy::elastic_deviatoric, true},
+      {"plastic_work", &TargetEnergy::plastic_work, true},
+      {"fracture_energy", &TargetEnergy::fracture_energy, true},
+      {"viscous_heat", &TargetEnergy::viscous_heat, true},
+      {"artificial_stress_work", &TargetEnergy::artificial_stress_work, true},
+      {"xsph_work", &TargetEnergy::xsph_work, true},
+      {"density_reset_heat", &TargetEnergy::density_reset_heat, true},
+      {"artificial_stress_apart", &TargetEnergy::artificial_stress_apart, false},
   };
 
   TargetEnergy& operator+=(const TargetEnergy& o) {

@@ -27,6 +27,7 @@ PairSettings pair_settings(const TargetModel& model) {
   s.viscosity_decay = num.viscosity_decay;
   s.limiter_mach = num.viscosity_limiter_mach;
   s.stress_exponent = num.artificial_stress_exponent;
+  s.stress_work_into_e = num.artificial_stress_work == ArtificialStressWork::internal_energy;
   s.reference_kernel_value = with_kernel<D>(
       num.kernel, [&](auto k) { return decltype(k)::value(num.particle_spacing, s.smoothing_length); });
   return s;
@@ -348,7 +349,9 @@ void rates(Particles<D>& p, const NeighbourGrid<D>& grid, const PairSettings& s,
     const double volumetric_rate = -p.pressure[i] * L_bar.trace() * inv_rho;
     const double deviatoric_rate = c.strength ? (p.deviatoric_stress[i].cwiseProduct(L_bar)).sum() * inv_rho : 0.0;
     const double viscous_rate = 0.5 * heat, art_stress_rate = -0.5 * stress_work;
-    p.energy_rate[i] = volumetric_rate + deviatoric_rate + viscous_rate + art_stress_rate;
+    // Booked apart, the artificial stress's work is on its ledger field only (Target::energy puts it
+    // on the line artificial_stress_apart), not in e.
+    p.energy_rate[i] = volumetric_rate + deviatoric_rate + viscous_rate + (s.stress_work_into_e ? art_stress_rate : 0.0);
     p.density_rate[i] = -p.density[i] * L.trace();
     if (ledger.volumetric) ledger.volumetric[i] += dt * volumetric_rate;
     if (ledger.deviatoric) ledger.deviatoric[i] += dt * deviatoric_rate;

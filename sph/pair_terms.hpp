@@ -39,6 +39,7 @@ struct PairSettings {
   double viscosity_minimum = 0.1, viscosity_decay = 0.2;  // morris_monaghan's f_min and l
   double limiter_mach = 0.0;  // M of the linear term's limiter min(w / (M c), 1); 0: none (Numerics)
   double stress_exponent = 4.0;        // n of the artificial stress factor f^n
+  bool stress_work_into_e = true;      // the artificial stress's pair work into e (else booked apart)
   double reference_kernel_value = 1.0; // W(dx, h) for f_ij = W(r)/W(dx)
 };
 

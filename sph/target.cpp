@@ -298,6 +298,7 @@ TargetEnergy Target<D>::energy() const {
   const Particles<D>& p = particles_;
   const double G = model_.material.elastic.shear_modulus();
   auto at = [](const std::vector<double>& field, std::size_t i) { return field.empty() ? 0.0 : field[i]; };
+  const bool into_e = model_.numerics.artificial_stress_work == ArtificialStressWork::internal_energy;
   return deterministic_sum<TargetEnergy>(
       p.size(),
       [&](std::size_t i) {
@@ -311,7 +312,7 @@ TargetEnergy Target<D>::energy() const {
         e.plastic_work = m * at(p.plastic_work, i);
         e.fracture_energy = m * at(p.fracture_energy, i);
         e.viscous_heat = m * at(p.viscous_heat, i);
-        e.artificial_stress_work = m * at(p.artificial_stress_work, i);
+        (into_e ? e.artificial_stress_work : e.artificial_stress_apart) = m * at(p.artificial_stress_work, i);
         e.xsph_work = m * at(p.xsph_work, i);
         e.density_reset_heat = m * at(p.density_reset_heat, i);
         return e;

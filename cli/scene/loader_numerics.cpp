@@ -33,6 +33,7 @@ void Loader::read_numerics() {
   num.xsph_epsilon = n.real("xsph_epsilon");
   num.artificial_stress_epsilon = n.real("artificial_stress_epsilon");
   num.artificial_stress_exponent = n.real("artificial_stress_exponent");
+  num.artificial_stress_work = sph::parse_artificial_stress_work(n.string("artificial_stress_work"));
   num.mls_interval = static_cast<int>(n.integer("mls_interval"));
   num.mls_reset_heat = sph::parse_mls_reset_heat(n.string("mls_reset_heat"));
   num.neighbour_skin_ratio = n.real("neighbour_skin_ratio");

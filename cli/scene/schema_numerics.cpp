@@ -104,6 +104,14 @@ void numerics_keys(std::vector<KeySpec>& s) {
           .gt(0)
           .with({"artificial_stress"})
           .doc("n of f_ij^n = (W(r)/W(dx))^n."));
+  add(Key("numerics.artificial_stress_work", T::string)
+          .def("\"internal_energy\"")
+          .one_of({"internal_energy", "apart"})
+          .with({"artificial_stress"})
+          .doc("Where the repulsion's pair work goes. internal_energy: half of each pair's into each particle's "
+               "e (kinetic plus internal energy conserved; where the repulsion pushes particles apart it pays "
+               "their kinetic energy out of e and can take e below zero). apart: on its own ledger line "
+               "(artificial_stress_apart), not into e, as the XSPH work (docs/energy.md section 2b)."));
   add(Key("numerics.mls_interval", T::integer)
           .unit("steps")
           .def("20")

@@ -155,6 +155,35 @@ TEST(CoolestParticle, TargetKeepsTheLowestOverTheRunAndCheckpointsIt) {
   expect_seen(resumed.coolest());
 }
 
+// numerics.artificial_stress_work = "apart": the same motion's energy, the repulsion's work on its
+// own line and not in e. The ledger still closes (internal = the works booked into e), kinetic +
+// internal + the apart line is conserved as kinetic + internal was, the apart line holds what e took
+// before to within the change of the motion, and no particle goes below zero over the run, in 2D
+// and 3D, with either reset rule: the artificial stress was the only term that took the shaken
+// block's e below zero (OnlyTheArtificialStressCoolsTheShakenBlockBelowZero).
+TEST(EnergyLedger, ArtificialStressBookedApartKeepsEveryParticleAboveZero) {
+  for (const MlsResetHeat rule : {MlsResetHeat::own, MlsResetHeat::released}) {
+    TargetModel model = aluminium(everything());
+    model.numerics.mls_reset_heat = rule;
+    model.numerics.artificial_stress_work = ArtificialStressWork::apart;
+    auto check = [&](auto target, int steps) {
+      const double e0 = target.kinetic_energy();
+      for (int s = 0; s < steps; ++s) target.step();
+      const TargetEnergy e = target.energy();
+      const double mean = e.internal / target.mass();
+      std::printf("rule %d: apart %.4e of %.4e J/m; coolest %.3e J/kg (mean %.3e)\n", static_cast<int>(rule),
+                  e.artificial_stress_apart, e0, target.coolest().specific_internal_energy, mean);
+      EXPECT_EQ(e.artificial_stress_work, 0.0);
+      EXPECT_NE(e.artificial_stress_apart, 0.0);
+      EXPECT_LT(std::abs(e.booking_error()), 1e-11 * e0);
+      EXPECT_LT(std::abs(e.kinetic + e.internal + e.artificial_stress_apart - e0), 1e-10 * e0);
+      EXPECT_GE(target.coolest().specific_internal_energy, -1e-12 * mean);
+    };
+    check(Target<2>(model, shaken<2>(24, 60.0)), 300);
+    check(Target<3>(model, shaken<3>(9, 60.0)), 120);
+  }
+}
+
 // An elastic block (no plasticity, no viscosity): no plastic work and no dissipation is booked, and
 // the deviatoric work is what the deviator stores, s:s / (4 G rho), up to the time discretisation.
 TEST(EnergyLedger, ElasticDeviatoricWorkIsStored) {
