@@ -167,7 +167,7 @@ std::optional<StabilityViolation> StabilityMonitor<D>::check(const World<D>& wor
       // What the rigid collisions dissipated counts as spent: otherwise it could hide energy created
       // elsewhere (and energy they created shows as a negative loss, and grows this).
       // The artificial stress booked apart counts as in e would (its line holds what e would have taken).
-      const double created = e.mechanical() + e.target.artificial_stress_apart + e.contact_spring + e.collision_loss -
+      const double created = e.mechanical() + e.artificial_stress_apart_here() + e.contact_spring + e.collision_loss -
                              e.initial_total - e.gravity_work;
       const double growth = created / scale;
       extremes_.max_energy_growth = std::max(extremes_.max_energy_growth, growth);

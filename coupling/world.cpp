@@ -75,7 +75,9 @@ World<D>::World(sph::TargetModel target_model, sph::Particles<D> particles, std:
   const auto& m = target_.particles().mass;
   const double lightest = m.empty() ? 0.0 : *std::min_element(m.begin(), m.end());
   contact_dt_ = m.empty() ? std::numeric_limits<double>::infinity() : contact_.time_step_limit(lightest);
-  budget_.initial_total = energy().mechanical();
+  const EnergyBudget start = energy();
+  budget_.initial_total = start.mechanical();
+  budget_.artificial_stress_apart_at_start = start.target.artificial_stress_apart;
 }
 
 template <int D>

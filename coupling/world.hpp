@@ -83,6 +83,9 @@ struct EnergyBudget {
   // and no friction (to rounding); < 0 would mean the collisions created energy.
   double collision_loss = 0.0;
   double initial_total = 0.0;
+  // The target's artificial_stress_apart line when this world started (a sequence's target carries
+  // its ledger from the impacts before): the balance counts only this world's.
+  double artificial_stress_apart_at_start = 0.0;
   // The target's ledger, term by term (sph/energy_ledger.hpp); target_kinetic, target_internal and
   // plastic_work above are three of its lines.
   sph::TargetEnergy target;
@@ -115,6 +118,7 @@ struct EnergyBudget {
   static void for_each_field(S& s, F&& f) {
     for (const Line& l : lines) f(l.name, s.*l.value);
     f("initial_total", s.initial_total);
+    f("artificial_stress_apart_at_start", s.artificial_stress_apart_at_start);
     for (const auto& l : sph::TargetEnergy::lines) f(l.name, s.target.*l.value);
   }
   void write(bytes::ByteWriter& out) const { bytes::write_members(out, *this); }
@@ -122,9 +126,10 @@ struct EnergyBudget {
 
   double mechanical() const { return impactor_translational + impactor_rotational + target_kinetic + target_internal; }
   // Zero up to the rigid integrators' rotational error: everything else is exact bookkeeping.
-  // The artificial stress booked apart (not in e) changed the kinetic energy by -artificial_stress_apart.
+  // The artificial stress booked apart (not in e) changed the kinetic energy by minus its line's change.
+  double artificial_stress_apart_here() const { return target.artificial_stress_apart - artificial_stress_apart_at_start; }
   double balance_error() const {
-    return mechanical() + target.artificial_stress_apart - initial_total - contact_work - gravity_work + collision_loss;
+    return mechanical() + artificial_stress_apart_here() - initial_total - contact_work - gravity_work + collision_loss;
   }
   // Zero up to the time-integration error of the penalty springs.
   double contact_error() const { return contact_work + contact_spring + damping_loss + friction_loss; }

@@ -52,10 +52,11 @@ TEST(StateFields, EnergyBudgetRoundTripsLineByLine) {
   double v = 1.0;
   for (const auto& l : coupling::EnergyBudget::lines) b.*l.value = (v += 1.0);
   b.initial_total = (v += 1.0);
+  b.artificial_stress_apart_at_start = (v += 1.0);
   for (const auto& l : sph::TargetEnergy::lines) b.target.*l.value = (v += 1.0);
   // Every double of the struct holds a distinct value: the lists cover the struct exactly.
   EXPECT_EQ(sizeof(coupling::EnergyBudget),
-            sizeof(double) * (std::size(coupling::EnergyBudget::lines) + 1 + std::size(sph::TargetEnergy::lines)));
+            sizeof(double) * (std::size(coupling::EnergyBudget::lines) + 2 + std::size(sph::TargetEnergy::lines)));
   bytes::ByteWriter out;
   b.write(out);
   EXPECT_EQ(out.bytes().size(), sizeof(std::uint64_t) + sizeof(coupling::EnergyBudget));
@@ -64,6 +65,7 @@ TEST(StateFields, EnergyBudgetRoundTripsLineByLine) {
   EXPECT_TRUE(in.done());
   for (const auto& l : coupling::EnergyBudget::lines) EXPECT_EQ(r.*l.value, b.*l.value) << l.name;
   EXPECT_EQ(r.initial_total, b.initial_total);
+  EXPECT_EQ(r.artificial_stress_apart_at_start, b.artificial_stress_apart_at_start);
   for (const auto& l : sph::TargetEnergy::lines) EXPECT_EQ(r.target.*l.value, b.target.*l.value) << l.name;
 }
 

@@ -42,6 +42,9 @@ struct Case {
   bool kgc = true;
   bool elastic = true;
   int disc_sides = 0;          // > 0: a disc of diameter `side` as a regular polygon instead of the square
+  bool artificial_stress = false;
+  bool stress_work_apart = false;    // numerics.artificial_stress_work = "apart"
+  double carried_stress_work = 0.0;  // J/kg already on each particle's artificial_stress_work (a sequence's)
 };
 
 struct Outcome {
@@ -54,6 +57,7 @@ struct Outcome {
   double friction_loss = 0.0, damping_loss = 0.0;
   double angular_momentum_error = 0.0;  // |L - L0| / |L0| about the origin (free target)
   double peak_force = 0.0;              // N/m, largest |contact force| on impactor 0
+  double stress_work_at_start = 0.0, stress_work_apart = 0.0;  // J/m, the target's artificial_stress_apart
 };
 
 std::vector<Eigen::Vector2d> square_vertices() {
@@ -78,6 +82,8 @@ Outcome run(const Case& c) {
   model.effects.plasticity = c.plastic;
   model.effects.artificial_viscosity = c.viscosity;
   model.effects.kernel_gradient_correction = c.kgc;
+  model.effects.artificial_stress = c.artificial_stress;
+  if (c.stress_work_apart) model.numerics.artificial_stress_work = sph::ArtificialStressWork::apart;
   const double half_width = 4e-3, depth = 3e-3;
   auto particles = sph::lattice_block<2>(sph::Vec<2>(-half_width, -depth), sph::Vec<2>(half_width, 0.0), dx,
                                          model.material.elastic.density, [&](const sph::Vec<2>& x) {
@@ -103,11 +109,13 @@ Outcome run(const Case& c) {
   coupling::CouplingOptions opt;
   opt.sph_substeps = c.sph_substeps;
   opt.contact.friction_coefficient = c.friction;
+  if (c.carried_stress_work != 0.0) particles.artificial_stress_work.assign(particles.size(), c.carried_stress_work);
   World<2> world(model, std::move(particles), c.backend, imps, opt);
   const Eigen::Vector3d p0 = world.total_momentum();
   const Eigen::Vector3d l0 = world.total_angular_momentum();
   Outcome out;
   out.initial_energy = world.energy().initial_total;
+  out.stress_work_at_start = world.energy().target.artificial_stress_apart;
   const coupling::testing::ImpactRun r = coupling::testing::run_until_rebound(world, c.max_steps, [&] {
     out.deepest = std::max(out.deepest, world.contact().deepest_penetration());
     out.peak_force = std::max(out.peak_force, world.contact().loads()[0].force.norm());
@@ -125,6 +133,7 @@ Outcome run(const Case& c) {
   out.momentum_error = (world.total_momentum() - p0 - clamp).norm() / p0.norm();
   const coupling::EnergyBudget e = world.energy();
   out.balance_error = e.balance_error();
+  out.stress_work_apart = e.target.artificial_stress_apart;
   out.friction_loss = e.friction_loss;
   out.damping_loss = e.damping_loss;
   out.angular_momentum_error = (world.total_angular_momentum() - l0).norm() / l0.norm();
@@ -133,6 +142,22 @@ Outcome run(const Case& c) {
 }
 
 }  // namespace
+
+// The artificial stress booked apart from e (numerics.artificial_stress_work = "apart"): the budget
+// still closes to round-off, counting only this world's share of the line when the target carries
+// a ledger from impacts before (a sequence's), and the repulsion did work (the check is not vacuous).
+TEST(Impact, EnergyBudgetClosesWithTheArtificialStressBookedApart) {
+  Case c;
+  c.theta_deg = 10.0;
+  c.artificial_stress = c.stress_work_apart = true;
+  c.carried_stress_work = 5.0;
+  c.expect_rebound = false;  // the budget holds at every step: the first 600 take the impact
+  c.max_steps = 600;
+  const Outcome o = run(c);
+  EXPECT_GT(o.stress_work_at_start, 0.0);
+  EXPECT_GT(std::abs(o.stress_work_apart - o.stress_work_at_start), 1e-6 * o.initial_energy);
+  EXPECT_LT(std::abs(o.balance_error), 1e-10 * o.initial_energy);
+}
 
 // The impulse the particles get is the impulse the impactor loses, step by step.
 TEST(Impact, MomentumIsExchangedExactlyWithAFreeTarget) {
